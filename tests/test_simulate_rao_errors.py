@@ -274,12 +274,14 @@ def test_wave_options_of_the_other_wave_are_refused(result, tmp_path, capsys, op
 
 def test_forward_speed_without_radiation_file_is_warned(tmp_path, capsys):
     """At forward speed the linear simulation needs the encounter-frequency radiation dataset; without it
-    the run goes on from RESULT.nc's coefficients with a warning pointing to rao --radiation-output."""
+    the run goes on from RESULT.nc's coefficients with a warning pointing to rao --radiation-output.
+    (The kernel speed form: the warning does not depend on the form, and the default STF form would
+    spend most of the test designing its autopilot.)"""
     res = rao_file(tmp_path, Path.cwd(), HULL, [*RAO_ARGS, "--speeds", "1.5", "--section-frequencies", "8"])
     out = tmp_path / "ts.nc"
     capsys.readouterr()
-    assert cli.main(["simulate", str(res), "--period", "1.5", "--method", "convolution", *SHORT, "-o",
-                     str(out)]) == 0
+    assert cli.main(["simulate", str(res), "--period", "1.5", "--method", "convolution", "--speed-form", "kernel",
+                     *SHORT, "-o", str(out)]) == 0
     err = capsys.readouterr().err
     assert "warning: forward speed 1.5 m/s without --radiation-file" in err and "--radiation-output" in err
     assert out.exists()
