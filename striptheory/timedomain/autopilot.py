@@ -12,9 +12,16 @@ position keeping, a track or speed governor):
     H(s) = w_f^n / B_n(s / w_f)                  (Butterworth low-pass of order n, the wave filter)
     F_k = -(k_p + k_d s) H(s) q_k                (PD on the filtered signal, as a force/moment)
 
-realised in controllable form (states ``q, q_f, q_f', ..., q_f^(n-1)``), driven by the velocity like the
-radiation memory (``mu = C z`` is subtracted from the force), so the integrator and the eigenvalue check
-see the controller and the filter as states of the linear system.
+realised as a cascade (states ``q``, the low-pass in controllable form, then two states per notch
+section), driven by the velocity like the radiation memory (``mu = C z`` is subtracted from the force),
+so the integrator and the eigenvalue check see the controller and the filter as states of the linear
+system.
+
+Regular waves (a few distinct encounter frequencies, :func:`exact_notch_frequencies`): one notch of
+depth 0 per distinct ``|w_e|``, ``N_k(s) = (s^2 + w_k^2) / (s^2 + 2 z w_k s + w_k^2)``, so that the
+controller's transfer is exactly zero at every component's frequency (no rudder action at the wave
+frequency, what an adaptive wave-filter autopilot aims at) and the steady wave-frequency response is
+the bare hull's. Irregular seas keep one partial notch at the centre of the encounter band.
 """
 
 from __future__ import annotations
@@ -24,9 +31,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["KeepingTerm", "bare_hull_response", "butterworth_denominator", "design_heading_keeping",
-           "encounter_band", "heading_candidates", "keeping_statespace", "keeping_transfer", "speed_keeping",
-           "transfer_matrix", "wave_filter", "wave_frequency_effect"]
+__all__ = ["KeepingTerm", "bare_hull_response", "butterworth_denominator", "cascade_statespace",
+           "design_heading_keeping", "encounter_band", "exact_notch_frequencies", "filter_sections",
+           "heading_candidates", "keeping_statespace", "keeping_transfer", "speed_keeping", "transfer_matrix",
+           "wave_filter", "wave_frequency_effect"]
 
 
 def butterworth_denominator(order: int) -> np.ndarray:
@@ -92,6 +100,75 @@ def keeping_statespace(dof: int, k_p: float, k_d: float, filt):
     return a, b, c
 
 
+def filter_sections(omega_f: float, order: int, notches=(), notch_depth: float = 0.1,
+                    notch_width: float = 0.5):
+    """The wave filter as a list of ``(num, den)`` sections (highest power first): the Butterworth
+    low-pass of order n at ``omega_f`` (unit gain at 0), then one notch
+    ``(s^2 + 2 d z w0 s + w0^2) / (s^2 + 2 z w0 s + w0^2)`` per frequency ``w0`` in ``notches``
+    (``d = notch_depth``, 0 for an exact zero at ``w0``; ``z = notch_width``). Their product is
+    :func:`wave_filter`; kept apart, a filter with many notches stays well conditioned."""
+    wf = float(omega_f)
+    den = butterworth_denominator(order) * wf ** np.arange(int(order) + 1)
+    out = [(np.array([den[-1]]), den)]
+    z, d = float(notch_width), float(notch_depth)
+    for w0 in notches:
+        w0 = float(w0)
+        out.append((np.array([1.0, 2 * d * z * w0, w0**2]), np.array([1.0, 2 * z * w0, w0**2])))
+    return out
+
+
+def sections_response(sections, s) -> np.ndarray:
+    """``H(s)``, the product of the sections' responses at ``s``."""
+    s = np.asarray(s, dtype=complex)
+    out = np.ones_like(s)
+    for num, den in sections:
+        out = out * np.polyval(num, s) / np.polyval(den, s)
+    return out
+
+
+def cascade_statespace(dof: int, k_p: float, k_d: float, sections):
+    """(A, B, C) of ``F_dof = -(k_p + k_d s) H(s) q_dof``, ``q_dof = int xd_dof``, ``H`` the
+    :func:`filter_sections` (a low-pass of order >= 2 first, then biproper second-order notches) realised
+    in cascade: ``q``; the low-pass in controllable form (``den(s) v = q``, output ``g (k_p v + k_d v')``,
+    ``g`` its numerator); per notch two states ``p`` with ``p'' + 2 z w0 p' + w0^2 p = y_in`` and
+    ``y_out = y_in + (b_1 - a_1) p'`` (``b_1, a_1`` the s coefficients of its numerator and denominator;
+    the notch is 1 + (b_1 - a_1) s / den). Driven by the velocity (``z' = A z + B xd``, ``mu = C z``)."""
+    (g, lp), notches = sections[0], sections[1:]
+    lp = np.asarray(lp, dtype=float)
+    g = float(np.asarray(g, dtype=float)[-1]) / lp[0]
+    lp = lp / lp[0]
+    n = len(lp) - 1
+    if n < 2:
+        raise ValueError("the keeping term needs a low-pass of order >= 2")
+    m = 1 + n + 2 * len(notches)
+    a = np.zeros((m, m))
+    b = np.zeros((m, 6))
+    b[0, dof] = 1.0                      # q' = xd_dof
+    for j in range(1, n):                # w_j = v^(j-1)
+        a[j, j + 1] = 1.0
+    a[n, 0] = 1.0
+    a[n, 1:n + 1] = -lp[::-1][:n]
+    out = np.zeros(m)                    # the signal so far as a row on the state
+    out[1], out[2] = g * float(k_p), g * float(k_d)
+    i = n + 1
+    for num, den in notches:
+        num = np.asarray(num, dtype=float) / float(den[0])
+        den = np.asarray(den, dtype=float) / float(den[0])
+        if (len(num) != 3 or len(den) != 3 or abs(num[0] - 1.0) > 1e-12
+                or abs(num[2] - den[2]) > 1e-12 * den[2]):
+            raise ValueError("a notch section is (s^2 + b1 s + w0^2) / (s^2 + a1 s + w0^2)")
+        a[i, i + 1] = 1.0
+        a[i + 1, i] = -den[2]
+        a[i + 1, i + 1] = -den[1]
+        a[i + 1, :] += out               # driven by the previous section's output
+        out = out.copy()
+        out[i + 1] += num[1] - den[1]
+        i += 2
+    c = np.zeros((6, m))
+    c[dof] = out
+    return a, b, c
+
+
 # --- automatic design (heading keeping with a wave filter; docs/timedomain.md "Autopilot") -------------
 
 #: closed-loop heading bandwidth omega_n tried, as multiples of the bare hull's directional growth rate
@@ -109,6 +186,18 @@ AUTOPILOT_SWAY_DAMPING = (0.0, 0.3, 1.0)
 #: damping ratios of the heading loop tried (a larger one: more phase lead against the filter's lag)
 AUTOPILOT_DAMPING = (0.7, 2.0, 4.0)
 
+#: regular waves: at most this many distinct encounter frequencies |w_e| get one exact notch each (more:
+#: the band design above); frequencies within NOTCH_MERGE (relative) are one notch
+MAX_NOTCHES = 16
+NOTCH_MERGE = 1e-6
+#: pole damping ratios of the exact (depth 0) notches tried, widest (fastest settling) first
+EXACT_NOTCH_WIDTHS = (0.2, 0.1, 0.05, 0.02)
+#: at most this many (best-ranked) stable gain sets are compared for the exact notches (the one whose
+#: slowest controller mode decays fastest is used)
+EXACT_NOTCH_DESIGNS = 4
+#: at most this many gain sets are tried for the exact notches
+EXACT_NOTCH_GAIN_TRIES = 24
+
 #: speed keeping (a propeller governor with integral action = PD on the filtered surge position):
 #: natural period [s], damping ratio and low-pass corner (x omega_n), order
 SPEED_KEEPING_PERIOD = 300.0
@@ -119,30 +208,53 @@ SPEED_KEEPING_ORDER = 2
 
 @dataclass(frozen=True)
 class KeepingTerm:
-    """One kept DOF: ``F_dof = -(k_p + k_d s) H(s) q_dof`` (module docstring)."""
+    """One kept DOF: ``F_dof = -(k_p + k_d s) H(s) q_dof`` (module docstring); ``H`` the Butterworth
+    low-pass of ``order`` at ``omega_f`` times one notch per frequency of ``notches`` (pole damping ratio
+    ``notch_width``, gain ``notch_depth`` at the notch, 0: an exact zero)."""
 
     dof: int
     k_p: float
     k_d: float
     omega_f: float
     order: int
-    notch: float | None = None
+    notches: tuple = ()
     notch_width: float = 0.5
+    notch_depth: float = AUTOPILOT_NOTCH_DEPTH
+
+    @property
+    def notch(self) -> float | None:
+        """The (first) notch frequency, None without notch."""
+        return float(self.notches[0]) if self.notches else None
+
+    @property
+    def sections(self):
+        return filter_sections(self.omega_f, self.order, self.notches, self.notch_depth, self.notch_width)
 
     @property
     def filter(self):
-        return wave_filter(self.omega_f, self.order, notch=self.notch, notch_width=self.notch_width,
-                           notch_depth=AUTOPILOT_NOTCH_DEPTH)
+        """``(num, den)`` of the whole filter (expanded: use :attr:`sections` for many notches)."""
+        num, den = np.array([1.0]), np.array([1.0])
+        for n_, d_ in self.sections:
+            num, den = np.polymul(num, n_), np.polymul(den, d_)
+        return num, den
 
     def statespace(self):
-        return keeping_statespace(self.dof, self.k_p, self.k_d, self.filter)
+        return cascade_statespace(self.dof, self.k_p, self.k_d, self.sections)
 
     def transfer(self, s):
         """Force per unit velocity (``F = -G(s) xd``) at ``s``."""
-        return keeping_transfer(s, self.k_p, self.k_d, self.filter)
+        s = np.asarray(s, dtype=complex)
+        return (self.k_p + self.k_d * s) * sections_response(self.sections, s) / s
 
     def describe(self) -> str:
-        notch = f", notch {self.notch:.3g} rad/s (width {self.notch_width:g})" if self.notch else ""
+        if len(self.notches) == 1:
+            notch = (f", notch {self.notches[0]:.3g} rad/s (width {self.notch_width:g}, "
+                     f"depth {self.notch_depth:g})")
+        elif self.notches:
+            notch = (f", {len(self.notches)} exact notches at " + " ".join(f"{w:.4g}" for w in self.notches)
+                     + f" rad/s (width {self.notch_width:g}, depth {self.notch_depth:g})")
+        else:
+            notch = ""
         return (f"k_p {self.k_p:.4g}, k_d {self.k_d:.4g}, low-pass order {self.order} at "
                 f"{self.omega_f:.3g} rad/s{notch}")
 
@@ -182,7 +294,7 @@ def heading_candidates(sigma: float, yaw_inertia: float, yaw_stiffness: float, s
             continue
         wn = fn_ * float(sigma)
         wf = fc * wn
-        notch = None if width is None else centre
+        notch = () if width is None else (centre,)
         yaw = KeepingTerm(5, max(0.0, -float(yaw_stiffness)) + yaw_inertia * wn**2,
                           2 * zeta * yaw_inertia * wn, wf, order, notch, width or 0.5)
         terms = [yaw]
@@ -249,20 +361,51 @@ def encounter_band(model, waves) -> tuple[float, float] | None:
                                                                                len(w) - 1)])
 
 
+def exact_notch_frequencies(model, waves, max_notches: int = MAX_NOTCHES, merge: float = NOTCH_MERGE):
+    """The distinct encounter frequencies ``|w_e|`` [rad/s] (ascending) of the waves' components with
+    energy, those within ``merge`` (relative) of each other taken as one (their mean); None when there
+    are more than ``max_notches`` (an irregular sea: the band design) or none above 1e-6 rad/s."""
+    we = np.abs(np.asarray(model.encounter_frequency(waves.omega, waves.direction), dtype=float))
+    we = np.sort(we[(we > 1e-6) & (np.asarray(waves.amplitude, dtype=float) > 0)])
+    groups: list[list[float]] = []
+    for w in we:
+        if groups and w - groups[-1][0] <= merge * w:
+            groups[-1].append(float(w))
+        else:
+            groups.append([float(w)])
+    if not groups or len(groups) > max_notches:
+        return None
+    return tuple(float(np.mean(g)) for g in groups)
+
+
 #: at most this many state-space-stable candidates are put to ``accept`` (the convolution's own check)
 MAX_ACCEPT_TRIES = 6
 
 
+def _with_exact_notches(terms, notches, width):
+    return [KeepingTerm(t.dof, t.k_p, t.k_d, t.omega_f, t.order, tuple(notches), float(width), 0.0)
+            for t in terms]
+
+
 def design_heading_keeping(model, waves, sigma, yaw_stiffness, added_mass_inf, growth, viscous_damping=None,
-                           accept=None):
+                           accept=None, decay=None):
     """The heading (and sway) keeping for a bare hull whose directional mode grows at ``sigma``.
 
     Rule: among :func:`heading_candidates` (gains from ``sigma``, the filter from the waves' encounter
-    band), the one with the smallest :func:`wave_frequency_effect` (largest over Sway, Roll, Yaw) on
-    these waves whose closed loop is stable (``growth(terms) <= 0``, the eigenvalues of the whole linear
-    system with the controller and filter states) and, with ``accept``, that ``accept(terms)`` takes
-    (the convolution model's own root count; at most MAX_ACCEPT_TRIES of the stable ones are put to
-    it). Returns ``(terms, effect, n_tried)`` or ``(None, None, n_tried)`` when no candidate is stable.
+    band), ranked by their :func:`wave_frequency_effect` (largest over Sway, Roll, Yaw) on these waves:
+
+    * regular waves (:func:`exact_notch_frequencies` not None): the gains of the stable candidates, in
+      rank order (at most EXACT_NOTCH_GAIN_TRIES), with their filter's notch replaced by one exact
+      notch (depth 0) per encounter frequency in the yaw and sway filters: a gain set is kept when it is
+      stable with the narrowest of EXACT_NOTCH_WIDTHS, with the widest stable width (the fastest
+      settling); of the first EXACT_NOTCH_DESIGNS kept, the one whose slowest controller mode decays
+      fastest (``decay(terms)`` [1/s]; without ``decay`` the first);
+    * otherwise (or when no exact-notch design is stable) the least-effect candidate with the band notch.
+
+    Stable: ``growth(terms) <= 0`` (the eigenvalues of the whole linear system with the controller and
+    filter states) and, with ``accept``, ``accept(terms)`` (the convolution model's own root count; at
+    most MAX_ACCEPT_TRIES stable designs are put to it per kind). Returns ``(terms, effect, n_tried)``
+    or ``(None, None, n_tried)`` when no candidate is stable.
     """
     mass = np.asarray(model.inertia, dtype=float) + np.asarray(added_mass_inf, dtype=float)
     band = encounter_band(model, waves)
@@ -270,12 +413,51 @@ def design_heading_keeping(model, waves, sigma, yaw_stiffness, added_mass_inf, g
     response = bare_hull_response(model, waves, viscous_damping)
     scored = sorted(((float(np.max(wave_frequency_effect(response, t)[list(JUDGED_DOFS)])), i)
                      for i, t in enumerate(cands)))
+    tried = 0
+    notches = exact_notch_frequencies(model, waves)
+    if notches is not None:
+        found, asked, seen, gains = [], 0, set(), 0
+        narrow = min(EXACT_NOTCH_WIDTHS)
+        for _, i in scored:  # in rank order, the gains that hold the hull with their own filter
+            key = tuple((t.dof, t.k_p, t.k_d, t.omega_f, t.order) for t in cands[i])
+            if key in seen:
+                continue
+            tried += 1
+            if growth(cands[i]) > 0.0:
+                continue
+            seen.add(key)
+            gains += 1
+            if gains > EXACT_NOTCH_GAIN_TRIES:
+                break
+            tried += 1
+            if growth(_with_exact_notches(cands[i], notches, narrow)) > 0.0:
+                continue  # not even the narrowest notches leave these gains stable
+            for width in sorted(EXACT_NOTCH_WIDTHS, reverse=True):  # the widest stable: fastest settling
+                terms = _with_exact_notches(cands[i], notches, width)
+                if width != narrow:
+                    tried += 1
+                    if growth(terms) > 0.0:
+                        continue
+                break
+            if accept is not None:
+                if asked >= MAX_ACCEPT_TRIES:
+                    break
+                asked += 1
+                if not accept(terms):
+                    continue
+            found.append(terms)
+            if len(found) >= (EXACT_NOTCH_DESIGNS if decay is not None else 1):
+                break
+        if found:
+            best = max(found, key=decay) if decay is not None else found[0]
+            eff = float(np.max(wave_frequency_effect(response, best)[list(JUDGED_DOFS)]))
+            return best, eff, tried
     asked = 0
     for n, (eff, i) in enumerate(scored, 1):
         if growth(cands[i]) <= 0.0:
             if accept is None or accept(cands[i]):
-                return cands[i], eff, n
+                return cands[i], eff, tried + n
             asked += 1
             if asked >= MAX_ACCEPT_TRIES:
                 break
-    return None, None, len(scored)
+    return None, None, tried + len(scored)

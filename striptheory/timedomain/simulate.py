@@ -66,7 +66,8 @@ from striptheory.timedomain.stability import (
 )
 from striptheory.timedomain.statespace import RadiationStateSpace, fit_radiation_statespace, passivity_warning
 
-__all__ = ["CumminsModel", "harmonic_amplitude", "heading_keeping_gains", "ramp_factor", "simulate"]
+__all__ = ["CumminsModel", "controller_decay_rate", "harmonic_amplitude", "heading_keeping_gains",
+           "ramp_factor", "simulate"]
 
 _ANTISYMMETRIC = np.array([1.0, -1.0, 1.0, -1.0, 1.0, -1.0])
 
@@ -940,32 +941,65 @@ def _filtered_heading_keeping(model, waves, a_inf, stiffness, damping, fit, spee
                                                   with_terms(terms))
         return roots == 0 or resid >= 0.25
 
+    spectra = {}
+
+    def spectrum(terms):
+        key = tuple(terms)
+        if key not in spectra:
+            mem = _combined_memory(fit, with_terms(terms), "statespace")
+            spectra[key] = np.linalg.eigvals(cummins_state_matrix(model.inertia, a_inf, stiffness, damping,
+                                                                  mem))
+        return spectra[key]
+
     def growth(terms):
-        mem = _combined_memory(fit, with_terms(terms), "statespace")
-        lam = np.linalg.eigvals(cummins_state_matrix(model.inertia, a_inf, stiffness, damping, mem))
+        lam = spectrum(terms)
         rate = float(np.max(lam.real))
         return rate if rate > STABILITY_TOLERANCE * max(1.0, float(np.max(np.abs(lam)))) else 0.0
+
+    def decay(terms):  # the slowest decay rate of the modes the controller changed (or added)
+        return controller_decay_rate(spectrum([]), spectrum(terms))
 
     sigma = growth([])
     if sigma <= 0.0:
         return [], {"heading_keeping": "filtered autopilot: not needed (the system is stable without it)"}
     terms, effect, tried = design_heading_keeping(model, waves, sigma, stiffness[5, 5], a_inf, growth, b_visc,
-                                                  accept=None if kernel is None else accept)
+                                                  accept=None if kernel is None else accept, decay=decay)
     if terms is None:
         raise SystemUnstable(f"the linear Cummins system is unstable (growth rate {sigma:+.3g} 1/s) and none "
                              f"of the {tried} filtered heading keeping designs tried makes it stable", [])
     yaw = terms[0]
+    rate = decay(terms)
     attrs = {"heading_keeping": f"filtered autopilot: {yaw.describe()}",
              "heading_keeping_bandwidth": float(np.sqrt(max(yaw.k_p + stiffness[5, 5], 0.0)
                                                         / (model.inertia[5, 5] + a_inf[5, 5]))),
              "heading_keeping_filter_corner": yaw.omega_f, "heading_keeping_filter_order": yaw.order,
              "heading_keeping_notch": yaw.notch if yaw.notch else 0.0,
+             "heading_keeping_notch_width": float(yaw.notch_width) if yaw.notches else 0.0,
+             "heading_keeping_notch_depth": float(yaw.notch_depth) if yaw.notches else 1.0,
              "heading_keeping_stiffness": yaw.k_p, "heading_keeping_damping": yaw.k_d,
              "heading_keeping_wave_effect": effect, "heading_keeping_bare_growth_rate": sigma,
-             "heading_keeping_designs_tried": tried}
+             "heading_keeping_designs_tried": tried,
+             "heading_keeping_decay_rate": rate,
+             "heading_keeping_settle_time": float(np.log(500.0) / rate) if rate > 0 else float("inf")}
+    if yaw.notches:
+        attrs["heading_keeping_notches"] = np.asarray(yaw.notches, dtype=float)
     if len(terms) > 1:
         attrs["sway_keeping_damping"] = terms[1].k_d
     return terms, attrs
+
+
+def controller_decay_rate(bare, closed, rtol: float = 1e-4) -> float:
+    """The slowest decay rate ``min(-Re lambda)`` [1/s] of the eigenvalues ``closed`` of the system with
+    the heading keeping that do not occur (within ``rtol`` relative, 1e-3 1/s absolute floor) among
+    ``bare``, those of the system without it: the modes the controller changed or added (the decay
+    time of its transient, ``ln 500 / rate`` to 0.2 %); ``inf`` when none."""
+    bare = np.asarray(bare, dtype=complex)
+    rates = []
+    for lam in np.asarray(closed, dtype=complex):
+        if len(bare) and np.min(np.abs(bare - lam)) <= rtol * max(abs(lam), 1e-3):
+            continue
+        rates.append(-lam.real)
+    return float(min(rates)) if rates else float("inf")
 
 
 def heading_keeping_gains(inertia, added_mass_inf, stiffness, period: float,

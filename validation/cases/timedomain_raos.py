@@ -161,7 +161,8 @@ def _condition(sim, seastate, model, ds, sub, w, beta, u, method, roll_damping, 
         kw["heading_keeping"] = (probe.attrs.get("heading_keeping_period") or "filtered"
                                  if probe.attrs.get("heading_keeping", "off") != "off" else "off")
     ramp = sim.default_ramp_time(model, waves)
-    settle = settle_time(model, b_visc)
+    # the decay of the least damped restored mode, or of the slowest mode the heading keeping changed
+    settle = max(settle_time(model, b_visc), float(probe.attrs.get("heading_keeping_settle_time", 0.0)))
     duration = min(ramp + settle + FIT_WINDOW, MAX_DURATION)
     t_fit = duration - FIT_WINDOW if ramp + settle + FIT_WINDOW <= MAX_DURATION else duration - 300.0
     with warnings.catch_warnings():
