@@ -65,6 +65,39 @@ def test_resistance_derivative_is_the_derivative_of_the_ittc_friction_line():
     assert resistance_derivative(lpp, t, vol, 0.0) == 0.0
 
 
+@pytest.mark.parametrize("notches", [(1.4,), (0.45, 0.9, 1.3, 1.31, 2.0)])
+def test_exact_notches_zero_the_controller_at_their_frequencies(notches):
+    """The cascade realisation (low-pass, then one depth-0 notch per frequency) against scipy's analog
+    Butterworth and notches built here from their zeros +-i w0 and poles (zpk), in series."""
+    from striptheory.timedomain.autopilot import KeepingTerm
+
+    wf, order, z, k_p, k_d = 0.6, 2, 0.1, 3.0, 7.0
+    term = KeepingTerm(YAW, k_p, k_d, wf, order, notches, z, 0.0)
+    sa, sb, sc = term.statespace()
+    b, a = signal.butter(order, wf, analog=True)
+    sections = []
+    for w0 in notches:
+        zn, pn, kn = [1j * w0, -1j * w0], np.roots([1.0, 2 * z * w0, w0**2]), 1.0
+        sections.append(signal.zpk2tf(zn, pn, kn))
+
+    def ref(s):
+        h = np.polyval(b, s) / np.polyval(a, s)
+        for num, den in sections:
+            h = h * np.polyval(num, s) / np.polyval(den, s)
+        return (k_p + k_d * s) * h / s
+
+    for w in (0.05, 0.3, 0.6, 1.0, 1.305, 3.0):
+        s = -1j * w
+        g_ss = (sc @ np.linalg.solve(s * np.eye(sa.shape[0]) - sa, sb))[YAW, YAW]
+        assert g_ss == pytest.approx(ref(s), rel=1e-8)
+        assert term.transfer(s) == pytest.approx(ref(s), rel=1e-9)
+    scale = abs(ref(-1j * 0.3))
+    for w0 in notches:  # exactly zero at every notch (to rounding), in the state space too
+        s = -1j * w0
+        g_ss = (sc @ np.linalg.solve(s * np.eye(sa.shape[0]) - sa, sb))[YAW, YAW]
+        assert abs(term.transfer(s)) < 1e-12 * scale and abs(g_ss) < 1e-9 * scale
+
+
 @pytest.fixture(scope="module")
 def s60():
     hull = load_hull("hulls/series60_cb060")
@@ -73,35 +106,72 @@ def s60():
         u = fn * np.sqrt(9.81 * hull.lpp)
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            ds = api.compute_rao(hull, wave_direction=np.radians([180.0, 135.0, 0.0]), forward_speed=[u])
+            ds = api.compute_rao(hull, wave_direction=np.radians([135.0, 0.0]), forward_speed=[u])
             rad = api.radiation_dataset(hull, omega=ds["omega"].values, forward_speed=u)
         out[fn] = (ds, sim.CumminsModel.from_dataset(ds, radiation=rad))
     return out
 
 
-def _bow_sea_waves(ds, model, beta):
-    """One 0.05 m component at each of the five frequencies around the roll resonance (as the matrix)."""
+BOW = np.radians(135.0)
+#: the time-domain run of the bow-sea cell (Fn 0.2): its length and the fitted window at its end
+TD_DURATION, TD_WINDOW, TD_DT = 700.0, 250.0, 0.05
+
+
+def _bow_sea_waves(ds, model, beta, modes=(2, 3, 4)):
+    """One 0.05 m component at each of the five frequencies around the heave, roll and pitch resonances,
+    united (as the acceptance matrix)."""
     rao = ds["RAO"].isel(forward_speed=0).sel(wave_direction=beta, method="nearest")
-    w = case.peak_frequencies(ds.omega.values, np.abs(rao.sel(influenced_dof="Roll").values))
+    w = np.unique(np.concatenate([case.peak_frequencies(ds.omega.values, np.abs(
+        rao.sel(influenced_dof=rao.influenced_dof.values[d]).values)) for d in modes]))
     n = len(w)
     phases = np.linspace(0, 2 * np.pi, n, endpoint=False)
     return WaveComponents(w, np.full(n, 0.05), phases, np.full(n, beta)), rao
 
 
-def _controller(attrs, mass_sway):
-    """The yaw and sway keeping transfer (force per velocity) from the gains the run reports, with
-    scipy's Butterworth filter and the notch written here."""
-    wf, order, w0 = attrs["heading_keeping_filter_corner"], attrs["heading_keeping_filter_order"], \
-        attrs["heading_keeping_notch"]
-    b, a = signal.butter(order, wf, analog=True)
-    width = None
-    for word in attrs["heading_keeping"].split("(width ")[1:]:
-        width = float(word.split(")")[0])
+def _roll_damping(ds, model, rao):
+    """The run's single viscous roll damping: the dataset's at the roll resonance (as the matrix)."""
+    from striptheory.commands.simulate import _dataset_roll_damping
+
+    w_roll = float(rao.omega.values[int(np.argmax(np.abs(rao.sel(influenced_dof="Roll").values)))])
+    b = np.zeros((6, 6))
+    b[ROLL, ROLL] = _dataset_roll_damping(ds, w_roll, BOW, model.forward_speed)
+    return b
+
+
+@pytest.fixture(scope="module")
+def bow(s60):
+    """Per Fn: the bow-sea waves, RAO, viscous damping and a run with the filtered autopilot designed for
+    them (default speed keeping); at Fn 0.2 the run is the acceptance-matrix cell's time-domain run."""
+    out = {}
+    for fn in (0.2, 0.3):
+        ds, model = s60[fn]
+        waves, rao = _bow_sea_waves(ds, model, BOW)
+        b_visc = _roll_damping(ds, model, rao)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            run = sim.simulate(model, waves, TD_DURATION if fn == 0.2 else 2.0, TD_DT, viscous_damping=b_visc,
+                               heading_keeping="filtered")
+        out[fn] = (waves, rao, b_visc, run)
+    return out
+
+
+def _scipy_keeping(attrs):
+    """The yaw and sway keeping transfer (force per velocity) from the run's reported gains, corner and
+    notches, with scipy's Butterworth filter and notches from their zeros and poles (zpk) written here;
+    also the sections as transfer functions (for a realisation)."""
+    b, a = signal.butter(attrs["heading_keeping_filter_order"], attrs["heading_keeping_filter_corner"],
+                         analog=True)
+    sections = [(b, a)]
+    z, depth = attrs.get("heading_keeping_notch_width", 0.0), attrs.get("heading_keeping_notch_depth", 1.0)
+    for w0 in np.atleast_1d(attrs.get("heading_keeping_notches", [])):
+        poles = np.roots([1.0, 2 * z * w0, w0**2])
+        zeros = np.roots([1.0, 2 * depth * z * w0, w0**2])
+        sections.append(signal.zpk2tf(zeros, poles, 1.0))
 
     def h(s):
-        out = np.polyval(b, s) / np.polyval(a, s)
-        if w0:
-            out = out * (s**2 + 2 * 0.05 * width * w0 * s + w0**2) / (s**2 + 2 * width * w0 * s + w0**2)
+        out = 1.0 + 0j
+        for num, den in sections:
+            out = out * np.polyval(num, s) / np.polyval(den, s)
         return out
 
     def g(s):
@@ -110,53 +180,51 @@ def _controller(attrs, mass_sway):
         mat[SWAY, SWAY] = attrs.get("sway_keeping_damping", 0.0) * h(s)
         return mat
 
-    return g
+    return g, sections
 
 
-def _bare_and_closed(model, waves, beta, g, b44=None):
-    """Frequency-domain responses (n, 6) of the bare hull (the dataset's speed coefficients, viscous roll
-    damping ``b44(w)``) and of the hull with the controller ``g(s)`` (force per velocity), at the waves'
-    encounter frequencies."""
+def _bare_and_closed(model, waves, beta, g, b_visc):
+    """Frequency-domain responses (n, 6) of the bare hull (the dataset's speed coefficients at |w_e|,
+    viscous damping ``b_visc``) and of the hull with the controller ``g(s)`` (force per velocity)."""
     ww = model.radiation_omega
     bare, closed = [], []
     for w in waves.omega:
         we = float(model.encounter_frequency(w, beta))
 
         def at(tab, we=we):
-            return np.array([[np.interp(we, ww, tab[:, i, j]) for j in range(6)] for i in range(6)])
+            return np.array([[np.interp(abs(we), ww, tab[:, i, j]) for j in range(6)] for i in range(6)])
 
-        bv = np.zeros((6, 6))
-        bv[ROLL, ROLL] = b44(w) if b44 is not None else 0.0
         z = (-we**2 * (model.inertia + at(model.radiation_added_mass))
-             - 1j * we * (at(model.radiation_damping) + bv) + model.stiffness)
+             - 1j * abs(we) * (at(model.radiation_damping) + b_visc) + model.stiffness)
         f = model.excitation_at(np.array([w]), beta)[0]
-        s = -1j * we
+        f = np.conj(f) if we < 0 else f
+        s = -1j * abs(we)
         bare.append(np.linalg.solve(z, f))
         closed.append(np.linalg.solve(z + s * g(s), f))
     return np.array(bare), np.array(closed)
 
 
-def _change(bare, closed):
-    """Per DOF: largest |X' - X| over max(|X|, 5 % of the DOF's peak), as the matrix judges."""
-    scale = np.maximum(np.abs(bare), 0.05 * np.abs(bare).max(axis=0))
-    return np.max(np.abs(closed - bare) / scale, axis=0)
-
-
 @pytest.mark.parametrize("fn", [0.2, 0.3])
-def test_filtered_autopilot_barely_changes_the_wave_frequency_response(s60, fn):
+def test_exact_notch_autopilot_leaves_the_wave_frequency_response_of_the_bare_hull(s60, bow, fn):
+    """Regular waves: the controller (gains and notches the run reports, scipy's filter) is zero at every
+    component's |w_e|, so the closed-loop response there is the bare hull's (1e-6); the unfiltered yaw
+    spring/damper of the earlier default changes it by per cents."""
     ds, model = s60[fn]
-    beta = np.radians(135.0)
-    waves, rao = _bow_sea_waves(ds, model, beta)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        out = sim.simulate(model, waves, 2.0, 0.05, heading_keeping="filtered", speed_keeping="off")
-    attrs = out.attrs
+    waves, rao, b_visc, run = bow[fn]
+    attrs = run.attrs
     assert attrs["heading_keeping"].startswith("filtered autopilot")
-    visc = ds["roll_damping_viscous"].isel(forward_speed=0).sel(wave_direction=beta, method="nearest")
-    b44 = lambda w: float(visc.interp(omega=w))  # noqa: E731
-    bare, closed = _bare_and_closed(model, waves, beta, _controller(attrs, model.inertia[1, 1]), b44)
+    we = np.sort(np.abs(model.encounter_frequency(waves.omega, BOW)))
+    assert np.allclose(np.sort(attrs["heading_keeping_notches"]), we, rtol=1e-9)  # one notch each
+    assert attrs["heading_keeping_notch_depth"] == 0.0
+    g, _ = _scipy_keeping(attrs)
+    for w in we:  # zero at the components, not elsewhere
+        assert np.max(np.abs(g(-1j * w))) < 1e-9 * abs(g(-1j * 0.5 * we[0])[YAW, YAW])
+    bare, closed = _bare_and_closed(model, waves, BOW, g, b_visc)
     x_rao = np.array([rao.interp(omega=w).values for w in waves.omega])
     assert np.max(np.abs(bare - x_rao) / np.abs(x_rao).max(axis=0)) < 0.01  # the solve is the bare RAO
+    change = np.max(np.abs(closed - bare), axis=0) / np.abs(bare).max(axis=0)
+    assert np.all(change < 1e-6), change
+    assert attrs["heading_keeping_wave_effect"] < 1e-6
     # the unfiltered yaw spring/damper of the previous default (T = 60 s) in the same solve
     u = model.forward_speed
     k_psi, k_r = sim.heading_keeping_gains(model.inertia, model.added_mass_inf,
@@ -167,21 +235,69 @@ def test_filtered_autopilot_barely_changes_the_wave_frequency_response(s60, fn):
         mat[YAW, YAW] = k_psi / s + k_r
         return mat
 
-    _, old = _bare_and_closed(model, waves, beta, g_old, b44)
+    _, old = _bare_and_closed(model, waves, BOW, g_old, b_visc)
+    old_change = np.max(np.abs(old - bare), axis=0) / np.abs(bare).max(axis=0)
+    assert np.all(old_change[[SWAY, ROLL, YAW]] > 0.005), old_change
+
+
+def _band_waves(ds, model, n=24):
+    """An irregular-sea stand-in (more components than MAX_NOTCHES): n components over the five
+    frequencies around the roll resonance."""
+    waves, _ = _bow_sea_waves(ds, model, BOW, modes=(3,))
+    w = np.linspace(waves.omega.min(), waves.omega.max(), n)
+    return WaveComponents(w, np.full(n, 0.02), np.linspace(0, 2 * np.pi, n, endpoint=False), np.full(n, BOW))
+
+
+def _change(bare, closed):
+    """Per DOF: largest |X' - X| over max(|X|, 5 % of the DOF's peak), as the matrix judges."""
+    scale = np.maximum(np.abs(bare), 0.05 * np.abs(bare).max(axis=0))
+    return np.max(np.abs(closed - bare) / scale, axis=0)
+
+
+def test_band_autopilot_in_irregular_seas_barely_changes_the_wave_frequency_response(s60):
+    """More components than exact notches: the band design (low-pass and one partial notch), at Fn 0.3
+    (the harder speed): its change at the components against the unfiltered heading keeping's."""
+    from striptheory.timedomain.autopilot import MAX_NOTCHES
+
+    ds, model = s60[0.3]
+    waves = _band_waves(ds, model)
+    assert len(waves.omega) > MAX_NOTCHES
+    rao = ds["RAO"].isel(forward_speed=0).sel(wave_direction=BOW, method="nearest")
+    b_visc = _roll_damping(ds, model, rao)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        out = sim.simulate(model, waves, 2.0, 0.05, viscous_damping=b_visc, heading_keeping="filtered",
+                           speed_keeping="off")
+    attrs = out.attrs
+    assert "heading_keeping_notches" not in attrs or len(attrs["heading_keeping_notches"]) <= 1
+    g, _ = _scipy_keeping(attrs)
+    bare, closed = _bare_and_closed(model, waves, BOW, g, b_visc)
+    u = model.forward_speed
+    k_psi, k_r = sim.heading_keeping_gains(model.inertia, model.added_mass_inf,
+                                           np.diag([0, 0, 0, 0, 0, -u**2 * model.added_mass_inf[1, 1]]), 60.0)
+    _, old = _bare_and_closed(model, waves, BOW, lambda s: np.diag([0, 0, 0, 0, 0, k_psi / s + k_r]), b_visc)
     new_change, old_change = _change(bare, closed), _change(bare, old)
-    print(f"Fn {fn}: change by the filtered autopilot {new_change.round(4)}, by the unfiltered T = 60 s "
-          f"{old_change.round(4)}")
-    # measured (docs/timedomain.md): Fn 0.2 sway 0.26 %, roll 0.25 %, yaw 1.2 % (unfiltered: 1.8, 2.6,
-    # 8.3 %); Fn 0.3 sway 1.0 %, roll 0.7 %, yaw 4.6 % (unfiltered: 1.5, 2.4, 11.6 %, and unstable)
-    roll_max, yaw_max = {0.2: (0.005, 0.015), 0.3: (0.01, 0.05)}[fn]
-    assert new_change[ROLL] < roll_max and new_change[YAW] < yaw_max and new_change[SWAY] < 0.015, new_change
+    print(f"band design: change {new_change.round(4)}, unfiltered T = 60 s {old_change.round(4)}")
+    assert new_change[ROLL] < 0.01 and new_change[YAW] < 0.05 and new_change[SWAY] < 0.015, new_change
     assert np.all(new_change[[SWAY, ROLL, YAW]] < old_change[[SWAY, ROLL, YAW]]), (new_change, old_change)
     assert np.all(2 * new_change[[ROLL, YAW]] < old_change[[ROLL, YAW]]), (new_change, old_change)
 
 
-def _integrated(transfer_num, transfer_den, dof):
-    """(A, B, C) of ``F_dof = -tf(s) q_dof``, ``q_dof = int xd_dof``, with scipy's realisation of tf."""
-    ac, bc, cc, dc = signal.tf2ss(transfer_num, transfer_den)
+def _series(parts):
+    """(A, B, C, D) of SISO state spaces in series (the output of one drives the next)."""
+    a, b, c, d = parts[0]
+    for a2, b2, c2, d2 in parts[1:]:
+        n, m = a.shape[0], a2.shape[0]
+        big = np.zeros((n + m, n + m))
+        big[:n, :n], big[n:, :n], big[n:, n:] = a, b2 @ c, a2
+        b, c, d = np.vstack([b, b2 @ d]), np.hstack([d2 @ c, c2]), d2 @ d
+        a = big
+    return a, b, c, d
+
+
+def _integrated(parts, dof):
+    """(A, B, C) of ``F_dof = -tf(s) q_dof``, ``q_dof = int xd_dof``, tf the series of scipy realisations."""
+    ac, bc, cc, dc = _series(parts)
     n = ac.shape[0]
     a = np.zeros((n + 1, n + 1))
     a[1:, 1:] = ac
@@ -195,7 +311,7 @@ def _integrated(transfer_num, transfer_den, dof):
 
 
 @pytest.mark.parametrize("fn", [0.2, 0.3])
-def test_closed_loop_with_the_autopilot_is_stable_and_the_bare_hull_is_not(s60, fn):
+def test_closed_loop_with_the_autopilot_is_stable_and_the_bare_hull_is_not(s60, bow, fn):
     import dataclasses
 
     from test_timedomain_stf import _stf_system
@@ -203,30 +319,25 @@ def test_closed_loop_with_the_autopilot_is_stable_and_the_bare_hull_is_not(s60, 
     from striptheory.timedomain.stability import cummins_state_matrix
 
     ds, model = s60[fn]
-    waves, _ = _bow_sea_waves(ds, model, np.radians(135.0))
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        out = sim.simulate(model, waves, 2.0, 0.05, heading_keeping="filtered", speed_keeping="off")
-    a = out.attrs
+    a = bow[fn][3].attrs
     assert a["heading_keeping_bare_growth_rate"] > 0.15  # the Munk mode, +0.20 (Fn 0.2) / +0.3 1/s
     assert a["system_max_growth_rate"] < 1e-9
     # the same closed loop assembled here: the STF system from its public pieces, the controller
-    # realised by scipy from the reported gains and filter
+    # realised by scipy (tf2ss per section, in series) from the reported gains, filter and notches
     stiffness, b_inf, memory = _stf_system(model)
     mass = model.inertia + model.added_mass_inf
+    b_inf = b_inf + bow[fn][2]
     lam = np.linalg.eigvals(cummins_state_matrix(model.inertia, model.added_mass_inf, stiffness, b_inf,
                                                  memory))
     assert lam.real.max() > 0.15
-    bw, aw = signal.butter(a["heading_keeping_filter_order"], a["heading_keeping_filter_corner"], analog=True)
-    w0 = a["heading_keeping_notch"]
-    if w0:
-        width = float(a["heading_keeping"].split("(width ")[1].split(")")[0])
-        bw = np.polymul(bw, [1.0, 2 * 0.05 * width * w0, w0**2])
-        aw = np.polymul(aw, [1.0, 2 * width * w0, w0**2])
+    _, sections = _scipy_keeping(a)
+    (bw, aw), notches = sections[0], sections[1:]
+    rest = [signal.tf2ss(num, den) for num, den in notches]
     pd = [a["heading_keeping_damping"], a["heading_keeping_stiffness"]]
-    parts = [_integrated(np.polymul(pd, bw), aw, YAW)]
+    parts = [_integrated([signal.tf2ss(np.polymul(pd, bw), aw), *rest], YAW)]
     if a.get("sway_keeping_damping"):
-        parts.append(_integrated(np.polymul([a["sway_keeping_damping"], 0.0], bw), aw, SWAY))
+        parts.append(_integrated([signal.tf2ss(np.polymul([a["sway_keeping_damping"], 0.0], bw), aw), *rest],
+                                 SWAY))
     big_a, big_b, big_c = memory.A, memory.B, memory.C
     for pa, pb, pc in parts:
         n, m = big_a.shape[0], pa.shape[0]
@@ -236,6 +347,9 @@ def test_closed_loop_with_the_autopilot_is_stable_and_the_bare_hull_is_not(s60, 
     held = dataclasses.replace(memory, A=big_a, B=big_b, C=big_c)
     lam = np.linalg.eigvals(cummins_state_matrix(model.inertia, model.added_mass_inf, stiffness, b_inf, held))
     assert lam.real.max() < 1e-6 * np.abs(lam).max(), lam[np.argsort(-lam.real)[:3]]
+    # the controller's slowest mode (reported, from the design's eigenvalues) is one of these
+    rate = a["heading_keeping_decay_rate"]
+    assert 0 < rate and np.min(np.abs(-lam.real - rate)) < 1e-3 * max(rate, 1e-2)
     assert mass[5, 5] > 0
 
 
@@ -274,20 +388,32 @@ def test_following_seas_at_speed_stay_bounded_with_the_speed_keeping(s60):
             sim.simulate(model, wave, 1500.0, 0.05, speed_keeping="off", **kw)
 
 
-def test_time_domain_with_the_autopilot_matches_the_bare_hull_raos_in_bow_seas(s60):
+def test_time_domain_with_the_autopilot_matches_the_bare_hull_raos_in_bow_seas(s60, bow):
     """The acceptance-matrix cell Series 60, Fn 0.2, 135 deg, state space (validation/cases/
     timedomain_raos.py): every mode at the five frequencies around the heave, roll and pitch resonances
-    against the frequency-domain solve of the dataset's coefficients (the bare hull)."""
-    from striptheory import seastate
-    from striptheory.commands.simulate import _dataset_roll_damping
-
+    against the frequency-domain solve of the dataset's coefficients (the bare hull), after the ramp and
+    the decay of the slowest restored or controller mode."""
     ds, model = s60[0.2]
-    beta = np.radians(135.0)
-    sub = ds.isel(forward_speed=0).sel(wave_direction=beta, method="nearest")
-    u = model.forward_speed
-    rows, note = case._condition(sim, seastate, model, ds, sub, np.asarray(ds.omega.values), beta, u,
-                                 "statespace", lambda f: _dataset_roll_damping(ds, f, beta, u))
-    assert "filtered autopilot" in note, note
-    failed = [r for r in rows if r[4] > 0.02 or (np.isfinite(r[5]) and abs(r[5]) > 3.0)]
+    waves, rao, b_visc, out = bow[0.2]
+    a = out.attrs
+    settle = max(case.settle_time(model, b_visc), a["heading_keeping_settle_time"])
+    t_fit = TD_DURATION - TD_WINDOW
+    assert a["ramp_time"] + settle <= t_fit, (a["ramp_time"], settle)
+    we = np.asarray(model.encounter_frequency(waves.omega, BOW), dtype=float)
+    t = out.time.values
+    q = case.harmonic_amplitudes(t, out.motion.values, we, t_fit)
+    eta = case.harmonic_amplitudes(t, out.wave_elevation.values[:, None], we, t_fit)[:, 0]
+    peak = np.max(np.abs(rao.transpose("omega", "influenced_dof").values), axis=0)
+    failed, n = [], 0
+    for k, f in enumerate(waves.omega):
+        ref = case.frequency_domain_response(model, f, BOW, b_visc)
+        x = q[k] / eta[k]
+        for d in range(6):
+            n += 1
+            scale = max(abs(ref[d]), case.SMALL * peak[d])
+            amp = abs(abs(x[d]) - abs(ref[d])) / scale
+            phase = np.degrees(np.angle(x[d] / ref[d])) if abs(ref[d]) >= case.SMALL * peak[d] else 0.0
+            if amp > 0.02 or abs(phase) > 3.0:
+                failed.append((f, d, amp, phase))
     # with the unfiltered T = 60 s: 11 of 66 failed (roll 2.6 %, yaw 2.6 % / 4.5 deg)
-    assert len(rows) >= 60 and not failed, failed
+    assert n >= 60 and not failed, failed

@@ -190,6 +190,8 @@ AUTOPILOT_DAMPING = (0.7, 2.0, 4.0)
 #: the band design above); frequencies within NOTCH_MERGE (relative) are one notch
 MAX_NOTCHES = 16
 NOTCH_MERGE = 1e-6
+#: no exact notch below this multiple of the bare hull's directional growth rate sigma
+EXACT_NOTCH_LOWEST = 0.5
 #: pole damping ratios of the exact (depth 0) notches tried, widest (fastest settling) first
 EXACT_NOTCH_WIDTHS = (0.2, 0.1, 0.05, 0.02)
 #: at most this many (best-ranked) stable gain sets are compared for the exact notches (the one whose
@@ -361,12 +363,15 @@ def encounter_band(model, waves) -> tuple[float, float] | None:
                                                                                len(w) - 1)])
 
 
-def exact_notch_frequencies(model, waves, max_notches: int = MAX_NOTCHES, merge: float = NOTCH_MERGE):
+def exact_notch_frequencies(model, waves, lowest: float = 0.0, max_notches: int = MAX_NOTCHES,
+                            merge: float = NOTCH_MERGE):
     """The distinct encounter frequencies ``|w_e|`` [rad/s] (ascending) of the waves' components with
     energy, those within ``merge`` (relative) of each other taken as one (their mean); None when there
-    are more than ``max_notches`` (an irregular sea: the band design) or none above 1e-6 rad/s."""
+    are more than ``max_notches`` (an irregular sea: the band design) or none above ``lowest`` (and
+    1e-6 rad/s). Components below ``lowest`` get no notch (the loop acts there: a notch inside its
+    bandwidth would undo the heading keeping)."""
     we = np.abs(np.asarray(model.encounter_frequency(waves.omega, waves.direction), dtype=float))
-    we = np.sort(we[(we > 1e-6) & (np.asarray(waves.amplitude, dtype=float) > 0)])
+    we = np.sort(we[(we > max(1e-6, float(lowest))) & (np.asarray(waves.amplitude, dtype=float) > 0)])
     groups: list[list[float]] = []
     for w in we:
         if groups and w - groups[-1][0] <= merge * w:
@@ -394,7 +399,8 @@ def design_heading_keeping(model, waves, sigma, yaw_stiffness, added_mass_inf, g
     Rule: among :func:`heading_candidates` (gains from ``sigma``, the filter from the waves' encounter
     band), ranked by their :func:`wave_frequency_effect` (largest over Sway, Roll, Yaw) on these waves:
 
-    * regular waves (:func:`exact_notch_frequencies` not None): the gains of the stable candidates, in
+    * regular waves (:func:`exact_notch_frequencies` not None, components with ``|w_e|`` above
+      EXACT_NOTCH_LOWEST ``sigma``): the gains of the stable candidates, in
       rank order (at most EXACT_NOTCH_GAIN_TRIES), with their filter's notch replaced by one exact
       notch (depth 0) per encounter frequency in the yaw and sway filters: a gain set is kept when it is
       stable with the narrowest of EXACT_NOTCH_WIDTHS, with the widest stable width (the fastest
@@ -414,7 +420,7 @@ def design_heading_keeping(model, waves, sigma, yaw_stiffness, added_mass_inf, g
     scored = sorted(((float(np.max(wave_frequency_effect(response, t)[list(JUDGED_DOFS)])), i)
                      for i, t in enumerate(cands)))
     tried = 0
-    notches = exact_notch_frequencies(model, waves)
+    notches = exact_notch_frequencies(model, waves, lowest=EXACT_NOTCH_LOWEST * float(sigma))
     if notches is not None:
         found, asked, seen, gains = [], 0, set(), 0
         narrow = min(EXACT_NOTCH_WIDTHS)

@@ -941,14 +941,22 @@ def _filtered_heading_keeping(model, waves, a_inf, stiffness, damping, fit, spee
                                                   with_terms(terms))
         return roots == 0 or resid >= 0.25
 
-    spectra = {}
+    spectra, blocks = {}, {}
 
-    def spectrum(terms):
+    def spectrum(terms):  # the eigenvalues, per decoupled block (the blocks the controller leaves alone,
+        # e.g. surge-heave-pitch of a symmetric hull, are solved once)
         key = tuple(terms)
         if key not in spectra:
             mem = _combined_memory(fit, with_terms(terms), "statespace")
-            spectra[key] = np.linalg.eigvals(cummins_state_matrix(model.inertia, a_inf, stiffness, damping,
-                                                                  mem))
+            big = cummins_state_matrix(model.inertia, a_inf, stiffness, damping, mem)
+            parts = []
+            for idx in _decoupled_blocks(big):
+                sub = big[np.ix_(idx, idx)]
+                bkey = (sub.shape, sub.tobytes())
+                if bkey not in blocks:
+                    blocks[bkey] = np.linalg.eigvals(sub)
+                parts.append(blocks[bkey])
+            spectra[key] = np.concatenate(parts)
         return spectra[key]
 
     def growth(terms):
@@ -986,6 +994,17 @@ def _filtered_heading_keeping(model, waves, a_inf, stiffness, damping, fit, spee
     if len(terms) > 1:
         attrs["sway_keeping_damping"] = terms[1].k_d
     return terms, attrs
+
+
+def _decoupled_blocks(matrix) -> list[np.ndarray]:
+    """Index sets of the connected components of the nonzero pattern of ``matrix`` (square): the matrix
+    is block diagonal on them, so its eigenvalues are those of the blocks together."""
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    pattern = csr_matrix(np.asarray(matrix) != 0)
+    n, labels = connected_components(pattern, directed=True, connection="weak")
+    return [np.flatnonzero(labels == k) for k in range(n)]
 
 
 def controller_decay_rate(bare, closed, rtol: float = 1e-4) -> float:
