@@ -112,6 +112,25 @@ def s60():
     return out
 
 
+@pytest.fixture(scope="module")
+def fits(s60):
+    """Per Fn: the zero-speed state-space fit of the STF decomposition (the one simulate makes), made once
+    and given to every run (``statespace=``) and to the closed loop assembled here."""
+    from striptheory.timedomain.forward_speed import zero_speed_coefficients
+    from striptheory.timedomain.statespace import fit_radiation_statespace
+
+    out = {}
+    for fn, (_, model) in s60.items():
+        w = model.radiation_omega
+        a0, b0, asym = zero_speed_coefficients(w, model.radiation_added_mass, model.radiation_damping,
+                                               model.forward_speed)
+        assert asym < 1e-2
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            out[fn] = fit_radiation_statespace(w, a0, b0, model.added_mass_inf, None)
+    return out
+
+
 BOW = np.radians(135.0)
 #: the time-domain run of the bow-sea cell (Fn 0.2): its length and the fitted window at its end
 TD_DURATION, TD_WINDOW, TD_DT = 700.0, 250.0, 0.05
@@ -139,7 +158,7 @@ def _roll_damping(ds, model, rao):
 
 
 @pytest.fixture(scope="module")
-def bow(s60):
+def bow(s60, fits):
     """Per Fn: the bow-sea waves, RAO, viscous damping and a run with the filtered autopilot designed for
     them (default speed keeping); at Fn 0.2 the run is the acceptance-matrix cell's time-domain run."""
     out = {}
@@ -150,7 +169,7 @@ def bow(s60):
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             run = sim.simulate(model, waves, TD_DURATION if fn == 0.2 else 2.0, TD_DT, viscous_damping=b_visc,
-                               heading_keeping="filtered")
+                               heading_keeping="filtered", statespace=fits[fn])
         out[fn] = (waves, rao, b_visc, run)
     return out
 
@@ -254,7 +273,7 @@ def _change(bare, closed):
     return np.max(np.abs(closed - bare) / scale, axis=0)
 
 
-def test_band_autopilot_in_irregular_seas_barely_changes_the_wave_frequency_response(s60):
+def test_band_autopilot_in_irregular_seas_barely_changes_the_wave_frequency_response(s60, fits):
     """More components than exact notches: the band design (low-pass and one partial notch), at Fn 0.3
     (the harder speed): its change at the components against the unfiltered heading keeping's."""
     from striptheory.timedomain.autopilot import MAX_NOTCHES
@@ -267,7 +286,7 @@ def test_band_autopilot_in_irregular_seas_barely_changes_the_wave_frequency_resp
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         out = sim.simulate(model, waves, 2.0, 0.05, viscous_damping=b_visc, heading_keeping="filtered",
-                           speed_keeping="off")
+                           speed_keeping="off", statespace=fits[0.3])
     attrs = out.attrs
     assert "heading_keeping_notches" not in attrs or len(attrs["heading_keeping_notches"]) <= 1
     g, _ = _scipy_keeping(attrs)
@@ -311,11 +330,9 @@ def _integrated(parts, dof):
 
 
 @pytest.mark.parametrize("fn", [0.2, 0.3])
-def test_closed_loop_with_the_autopilot_is_stable_and_the_bare_hull_is_not(s60, bow, fn):
-    import dataclasses
-
-    from test_timedomain_stf import _stf_system
-
+def test_closed_loop_with_the_autopilot_is_stable_and_the_bare_hull_is_not(s60, fits, bow, fn):
+    from striptheory.timedomain.forward_speed import speed_memory_statespace, speed_operator
+    from striptheory.timedomain.simulate import SPEED_MEMORY_CUTOFF, _combined_memory
     from striptheory.timedomain.stability import cummins_state_matrix
 
     ds, model = s60[fn]
@@ -324,7 +341,12 @@ def test_closed_loop_with_the_autopilot_is_stable_and_the_bare_hull_is_not(s60, 
     assert a["system_max_growth_rate"] < 1e-9
     # the same closed loop assembled here: the STF system from its public pieces, the controller
     # realised by scipy (tf2ss per section, in series) from the reported gains, filter and notches
-    stiffness, b_inf, memory = _stf_system(model)
+    u, p = model.forward_speed, speed_operator()
+    stiffness = model.stiffness - u**2 * p.T @ model.added_mass_inf @ p
+    b_inf = u * (model.added_mass_inf @ p - p.T @ model.added_mass_inf)
+    fit = fits[fn]
+    memory = _combined_memory(fit, speed_memory_statespace(fit, u, leak=SPEED_MEMORY_CUTOFF
+                                                           * model.radiation_omega.min()), "statespace")
     mass = model.inertia + model.added_mass_inf
     b_inf = b_inf + bow[fn][2]
     lam = np.linalg.eigvals(cummins_state_matrix(model.inertia, model.added_mass_inf, stiffness, b_inf,
@@ -344,7 +366,7 @@ def test_closed_loop_with_the_autopilot_is_stable_and_the_bare_hull_is_not(s60, 
         new = np.zeros((n + m, n + m))
         new[:n, :n], new[n:, n:] = big_a, pa
         big_a, big_b, big_c = new, np.vstack([big_b, pb]), np.hstack([big_c, pc])
-    held = dataclasses.replace(memory, A=big_a, B=big_b, C=big_c)
+    held = type(memory)(big_a, big_b, big_c, memory.D)
     lam = np.linalg.eigvals(cummins_state_matrix(model.inertia, model.added_mass_inf, stiffness, b_inf, held))
     assert lam.real.max() < 1e-6 * np.abs(lam).max(), lam[np.argsort(-lam.real)[:3]]
     # the controller's slowest mode (reported, from the design's eigenvalues) is one of these
@@ -353,17 +375,17 @@ def test_closed_loop_with_the_autopilot_is_stable_and_the_bare_hull_is_not(s60, 
     assert mass[5, 5] > 0
 
 
-def test_following_seas_at_speed_stay_bounded_with_the_speed_keeping(s60):
+def test_following_seas_at_speed_stay_bounded_with_the_speed_keeping(s60, fits):
     ds, model = s60[0.2]
     w = np.asarray(ds.omega.values)
     we = model.encounter_frequency(w, 0.0)
     k = int(np.argmin(np.abs(we)))  # the lowest encounter frequency of the grid (~3 rad/s waves)
     assert abs(we[k]) < 0.05
     wave = regular_wave(0.5, float(w[k]), 0.0)
-    kw = dict(ramp_time=100.0)
+    kw = dict(ramp_time=100.0, statespace=fits[0.2])
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        out = sim.simulate(model, wave, 1500.0, 0.05, **kw)
+        out = sim.simulate(model, wave, 1500.0, 0.1, **kw)
     a = out.attrs
     assert a["surge_resistance_derivative"] > 0
     x = out.motion.sel(dof="Surge").values
@@ -385,7 +407,7 @@ def test_following_seas_at_speed_stay_bounded_with_the_speed_keeping(s60):
     with pytest.raises(sim.InputError):
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            sim.simulate(model, wave, 1500.0, 0.05, speed_keeping="off", **kw)
+            sim.simulate(model, wave, 1500.0, 0.1, speed_keeping="off", **kw)
 
 
 def test_time_domain_with_the_autopilot_matches_the_bare_hull_raos_in_bow_seas(s60, bow):
