@@ -15,17 +15,19 @@ counted. At speed the radiation dataset is computed on the default grid's freque
 encounter frequencies (a grid reaching down to 0.1 rad/s was tried: with it no heading keeping of
 120, 60 or 30 s stabilised the Series 60 at Fn 0.2, +0.034 1/s, a sway-yaw mode; not understood).
 
-Duration per condition: the start-up ramp (``simulate.default_ramp_time``), then the decay time of
-the least damped restored mode to 0.2 % (``ln 500 / (zeta omega_n)``, zeta and omega_n from the
-eigenvalues of the assembled system, heave, roll and pitch), then ``FIT_WINDOW`` s that are fitted
-(at most ``MAX_DURATION``).
+Duration per condition: the start-up ramp (``simulate.default_ramp_time``), then the decay time to
+0.2 % of the least damped restored mode (``ln 500 / (zeta omega_n)``, zeta and omega_n from the
+coefficients, heave, roll and pitch) or, at speed, of the slowest mode the heading keeping changed
+(the run's ``heading_keeping_settle_time``, from the closed loop's eigenvalues), whichever is longer,
+then ``FIT_WINDOW`` s that are fitted (at most ``MAX_DURATION``).
 
 Criteria (per mode and frequency): amplitude ``||X_td| - |X_fd|| / max(|X_fd|, SMALL x peak) <= 2 %``
 and phase ``|arg(X_td / X_fd)| <= 3 deg``, where ``peak`` is the mode's largest |RAO| over the five
 grid and every heading of the condition (hull, Fn): a response below ``SMALL`` (5 %) of that peak is
 judged relative to 5 % of the peak, and its phase is not judged. At forward speed the STF form
 (``speed_form="stf"``) runs with ``heading_keeping="auto"``: the filtered autopilot designed for the
-condition's components (docs/timedomain.md), else the slowest unfiltered heading keeping of T = 120,
+condition's components (docs/timedomain.md; regular waves: one exact notch per encounter frequency, so
+that it does not act at them), else the slowest unfiltered heading keeping of T = 120,
 60, 30 s that the system check accepts; its effect on sway/roll/yaw is part of what is measured here.
 A condition whose system the check refuses fails all its points, with the message in the report.
 Reference: the RAOs of the same dataset (the frequency-domain solution of the same coefficients).
