@@ -35,7 +35,15 @@ from numba import njit
 from striptheory.sections.frank import _wave_rows, hull_row, lid_row, panel_frame, wave_row_buffers
 from striptheory.sections.frank_fast import lid_weight, rankine_hull
 from striptheory.sections.green import rankine_segment
-from striptheory.sections.green_finite_depth import N_MODES, depth_correction, evanescent_wave_numbers
+from striptheory.sections.green_finite_depth import (
+    N_FACTORS,
+    N_MODES,
+    correction_field_factors,
+    correction_nodes,
+    correction_source_factors,
+    depth_correction,
+    evanescent_wave_numbers,
+)
 
 #: wave numbers per compiled call of the finite-depth kernel (~0.05 s each at the default panelling):
 #: Ctrl-C is taken between two calls
@@ -90,6 +98,67 @@ def _depth_rows(py, pz, vy, vz, lid_y, n_lid, s, nu, h, k, kn, pot, gy, gz):
 
 
 @njit(cache=True)
+def _bottom_image_rows(py, pz, vy, vz, lid_y, n_lid, s, h, pot, gy, gz):
+    """Add ``ln r_b`` (the source's image in the sea bed, closed form on the reflected panel and its
+    mirror in y = 0) of every unknown to the field point P."""
+    n = vy.size - 1
+    for j in range(n + n_lid):
+        ay, az, by, bz, _ln = _unknown_segment(vy, vz, lid_y, j)
+        for m in range(2):
+            sg = 1.0 if m == 0 else -1.0
+            w = 1.0 if m == 0 else s
+            v, vyy, vzz = rankine_segment(py, pz, sg * ay, -2.0 * h - az, sg * by, -2.0 * h - bz, False)
+            pot[j] += w * v
+            gy[j] += w * vyy
+            gz[j] += w * vzz
+
+
+@njit(cache=True)
+def depth_correction_matrices(fy, fz, vy, vz, lid_y, n_lid, s, nu, h, k):
+    """The regular part ``G_h - G_deep - ln r_b`` of the influence of every unknown (hull panels, then
+    lid panels; each with its mirror in y = 0, weight s) on every field point (fy, fz): value, d/dy,
+    d/dz, each complex (n_f, n + n_lid), by :data:`N_GAUSS`-point Gauss-Legendre on the panels and the
+    section's shared mu quadrature (:func:`striptheory.sections.green_finite_depth.correction_nodes`):
+    two thin factor matrices and one matrix product."""
+    n = vy.size - 1
+    nu_ = n + n_lid
+    ng = _GX.size
+    qy = np.empty(nu_ * ng)
+    qz = np.empty(nu_ * ng)
+    qw = np.empty(nu_ * ng)
+    lens = np.empty(nu_)
+    for j in range(nu_):
+        ay, az, by, bz, ln = _unknown_segment(vy, vz, lid_y, j)
+        lens[j] = ln
+        for g in range(ng):
+            t = 0.5 * (1.0 + _GX[g])
+            qy[j * ng + g] = ay + t * (by - ay)
+            qz[j * ng + g] = az + t * (bz - az)
+            qw[j * ng + g] = 0.5 * ln * _GW[g]
+    y_max = max(np.abs(qy).max(), np.abs(fy).max())
+    z_span = max(fz.max(), qz.max()) - min(fz.min(), qz.min())
+    mu, w, wk, wn, const = correction_nodes(nu, h, k, 2.0 * y_max, 2.0 * h - z_span)
+    src = correction_source_factors(qy, qz, mu, nu, h, k, s)
+    nc = src.shape[0]
+    sint = np.zeros((nc, nu_))
+    for r in range(nc):
+        for j in range(nu_):
+            acc = 0.0
+            for g in range(ng):
+                acc += qw[j * ng + g] * src[r, j * ng + g]
+            sint[r, j] = acc
+    fr, fi = correction_field_factors(fy, fz, mu, w, wk, wn, nu, h, k, s)
+    nf = fy.size
+    re = np.dot(fr.reshape(3 * nf, nc), sint)
+    im = np.dot(fi.reshape(3 * nf, 2 * N_FACTORS), np.ascontiguousarray(sint[nc - 2 * N_FACTORS:]))
+    out = (re + 1j * im).reshape(3, nf, nu_)
+    for i in range(nf):
+        for j in range(nu_):
+            out[0, i, j] += const * (1.0 + s) * lens[j]
+    return out[0], out[1], out[2]
+
+
+@njit(cache=True)
 def _far_field_row(vy, vz, lid_y, n_lid, s, k, h, out):
     """``int_j cosh k(zeta+h) cosh(kh) / N0 (exp(-i k eta) + s exp(i k eta)) dl`` for every unknown."""
     n = vy.size - 1
@@ -110,12 +179,14 @@ def _far_field_row(vy, vz, lid_y, n_lid, s, k, h, out):
 
 
 @njit(cache=True)
-def frank_depth_kernel(vy, vz, curv, lid_y, lid_on, lid_full, kks, ks, h, s, rhs):
+def frank_depth_kernel(vy, vz, curv, lid_y, lid_on, lid_full, kks, ks, h, s, rhs, reference=False):
     """Symmetric (s = +1) or antisymmetric (s = -1) Frank problem in water of depth ``h``.
 
     Parameters as :func:`striptheory.sections.frank.frank_kernel`, plus ``ks`` (n_w,) the finite-depth
     wave numbers (``k tanh(kh) = K``), ``h`` [m] and the lid blend ``lid_on``, ``lid_full`` of
     :func:`striptheory.sections.frank_fast.lid_weight` (``lid_y`` has at least one panel).
+    ``reference``: the regular part of G_h pair by pair (:func:`_depth_rows`, each pair its own mu
+    quadrature, some 30-100 times slower) instead of :func:`depth_correction_matrices`.
 
     Returns
     -------
@@ -142,16 +213,27 @@ def frank_depth_kernel(vy, vz, curv, lid_y, lid_on, lid_full, kks, ks, h, s, rhs
         nu = n + n_lid
         amat = np.zeros((nu, nu), dtype=np.complex128)
         pmat = np.zeros((n, nu), dtype=np.complex128)
-        for i in range(n):
-            pot, gy, gz = _wave_rows(my[i], mz[i], kk, s, vy, vz, lid_y, n_lid,
+        if not reference:
+            fy = np.concatenate((my, lmy[:n_lid]))
+            fz = np.concatenate((mz, np.zeros(n_lid)))
+            dv, dy, dz = depth_correction_matrices(fy, fz, vy, vz, lid_y, n_lid, s, kk, h, k)
+        for i in range(n + n_lid):
+            py = my[i] if i < n else lmy[i - n]
+            pz = mz[i] if i < n else 0.0
+            pot, gy, gz = _wave_rows(py, pz, kk, s, vy, vz, lid_y, n_lid,
                                      fh, eh, lh, fm, em, lm, fl, el, ll, fml, eml, lml)
-            _depth_rows(my[i], mz[i], vy, vz, lid_y, n_lid, s, kk, h, k, kn, pot, gy, gz)
-            hull_row(amat, pmat, i, pot, gy, gz, lny[i], lnz[i], nu, prank, drank)
-        for i in range(n_lid):
-            pot, gy, gz = _wave_rows(lmy[i], 0.0, kk, s, vy, vz, lid_y, n_lid,
-                                     fh, eh, lh, fm, em, lm, fl, el, ll, fml, eml, lml)
-            _depth_rows(lmy[i], 0.0, vy, vz, lid_y, n_lid, s, kk, h, k, kn, pot, gy, gz)
-            lid_row(amat, n + i, kk, pot, nu)  # G_h obeys G_z = K G on z = 0 as the deep-water G does
+            if reference:
+                _depth_rows(py, pz, vy, vz, lid_y, n_lid, s, kk, h, k, kn, pot, gy, gz)
+            else:
+                _bottom_image_rows(py, pz, vy, vz, lid_y, n_lid, s, h, pot, gy, gz)
+                for j in range(nu):
+                    pot[j] += dv[i, j]
+                    gy[j] += dy[i, j]
+                    gz[j] += dz[i, j]
+            if i < n:
+                hull_row(amat, pmat, i, pot, gy, gz, lny[i], lnz[i], nu, prank, drank)
+            else:  # G_h obeys G_z = K G on z = 0 as the deep-water G does
+                lid_row(amat, i, kk, pot, nu)
         ffar = np.zeros(nu, dtype=np.complex128)
         _far_field_row(vy, vz, lid_y, n_lid, s, k, h, ffar)
         for mode in range(2):  # plain (hull unknowns only), then with the lid
@@ -238,10 +320,12 @@ def frank_depth_kernel_inf(vy, vz, curv, s, h, rhs):
     return (prank + pc) @ sigma
 
 
-def solve_both_depth(panels, wave_numbers, rhs_s, rhs_a, lid_from, curv, water_depth: float, g: float):
+def solve_both_depth(panels, wave_numbers, rhs_s, rhs_a, lid_from, curv, water_depth: float, g: float,
+                     reference: bool = False):
     """The even and odd problems in water of depth ``water_depth``, returning what
     :func:`striptheory.sections.frank.solve_both` returns (potentials, far-field coefficients, lid
-    weight, the K -> inf potentials in depth h). ``rhs``: (n, n_r) port normal velocities."""
+    weight, the K -> inf potentials in depth h). ``rhs``: (n, n_r) port normal velocities;
+    ``reference``: the per-pair quadrature of the regular part (:func:`frank_depth_kernel`)."""
     from striptheory.waves import finite_depth_wave_number
 
     kk = np.ascontiguousarray(wave_numbers, dtype=float)
@@ -259,7 +343,8 @@ def solve_both_depth(panels, wave_numbers, rhs_s, rhs_a, lid_from, curv, water_d
             hi = lo + DEPTH_CHUNK
             with compiled_section():
                 parts.append(frank_depth_kernel(panels.vy, panels.vz, curv, lid_y, float(lid_from[0]),
-                                                float(lid_from[1]), kk[lo:hi], ks[lo:hi], h, parity, r))
+                                                float(lid_from[1]), kk[lo:hi], ks[lo:hi], h, parity, r,
+                                                bool(reference)))
         phi, hplus, weight = (np.concatenate([p[i] for p in parts]) for i in range(3))
         with compiled_section():
             re = frank_depth_kernel_inf(panels.vy, panels.vz, curv, parity, h, np.ascontiguousarray(r.real))

@@ -286,3 +286,192 @@ def wave_numbers(omega: float, h: float, g: float = 9.81, n: int = N_MODES):
     nu = omega * omega / g
     k = float(finite_depth_wave_number(omega, h, g))
     return nu, k, evanescent_wave_numbers(nu, h, n)
+
+
+# --- the correction D on a whole section at once: one mu quadrature shared by every pair ---------------
+#
+# With a single convergence constant c for all pairs (any c > 0 gives the same D) the integrand of
+# :func:`depth_correction_integral` is a sum of products of a field-point factor and a source-point
+# factor: exp(mu (z - h)) exp(mu (zeta - h)) etc. (every factor <= 1) times
+# cos(mu (y - eta)) = cos(mu y) cos(mu eta) + sin(mu y) sin(mu eta); the pole terms likewise (the
+# residues are the same products at mu = k and mu = nu). Summed with the port/starboard mirror of the
+# source (weight s) the trigonometric part is 2 cos(mu y) cos(mu eta) (s = +1) or 2 sin sin (s = -1).
+# So the correction between every field point and every source point of a section is one matrix
+# product over the shared nodes (:func:`correction_nodes`, :func:`correction_field_factors`,
+# :func:`correction_source_factors`).
+
+#: panels of the shared quadrature no longer than OSCILLATION / x_max (x_max the largest |y - eta| of
+#: the section): 8 Gauss points on 2/3 of a period of cos(mu x_max) (the per-pair integral: 1/3)
+OSCILLATION = 4.0
+#: factors per node: three products (see :func:`correction_field_factors`)
+N_FACTORS = 3
+
+
+@njit(cache=True)
+def _edges_to(edges, t, end, growth, origin, width):
+    """Append to ``edges`` the panel ends of [t, end] (as :func:`_panels_to` cuts it)."""
+    while t < end:
+        step = min(growth * (t - origin), width)
+        if t + 1.2 * step >= end:
+            step = end - t
+        t += step
+        edges.append(t)
+
+
+@njit(cache=True)
+def correction_nodes(nu, h, k, x_max, c):
+    """The shared mu quadrature of the correction on a section.
+
+    ``x_max`` [m]: the largest |y - eta| between a field and a source point (mirror images included),
+    ``c`` [m]: the convergence constant, at most ``2h - max |z - zeta|``. The panels are those of
+    :func:`depth_correction_integral` for |x| = x_max with the oscillation limit OSCILLATION / x_max.
+
+    Returns
+    -------
+    mu, w : (M,) nodes and weights of the regular part (the window's pole terms excluded);
+    wk, wn : complex weights of the two pole terms (mu = k, mu = nu): their principal-value logarithm
+    minus the window's sum of w / (mu - pole), plus i pi;
+    const : ``-ln c - sum w exp(-mu c) / mu`` (the pair-independent part of D).
+    """
+    lo = min(k, nu)
+    hi = max(k, nu)
+    wa = 0.5 * lo
+    wb = hi + 0.5 * lo
+    width = OSCILLATION / x_max
+    edges = [0.0]
+    t = min(wa, 0.5 / c)
+    edges.append(t)
+    _edges_to(edges, t, wa, 1.0, 0.0, width)
+    n_low = len(edges) - 1
+    _edges_to(edges, wa, wb, 0.5, 0.0, width)
+    n_win = len(edges) - 1
+    _edges_to(edges, wb, wb + 40.0 / c, 1.0, hi, min(5.0 / c, width))
+    n_pan = len(edges) - 1
+    ng = _GL_X.size
+    mu = np.empty(n_pan * ng)
+    w = np.empty(n_pan * ng)
+    sk = 0.0
+    sn = 0.0
+    const = -math.log(c)
+    for p in range(n_pan):
+        a = edges[p]
+        b = edges[p + 1]
+        half = 0.5 * (b - a)
+        mid = 0.5 * (b + a)
+        for g in range(ng):
+            m = mid + half * _GL_X[g]
+            wt = half * _GL_W[g]
+            mu[p * ng + g] = m
+            w[p * ng + g] = wt
+            const -= wt * math.exp(-m * c) / m
+            if n_low <= p < n_win:
+                sk += wt / (m - k)
+                sn += wt / (m - nu)
+    wk = complex(math.log((wb - k) / (k - wa)) - sk, math.pi)
+    wn = complex(math.log((wb - nu) / (nu - wa)) - sn, math.pi)
+    return mu, w, wk, wn, const
+
+
+@njit(cache=True)
+def correction_field_factors(y, z, mu, w, wk, wn, nu, h, k, s):
+    """Field-point factors of the correction on the shared nodes (value, d/dy, d/dz).
+
+    ``y, z`` (n_f,) field points, ``mu, w, wk, wn`` from :func:`correction_nodes`, ``s`` the parity.
+    Returns real (3, n_f, N_FACTORS (M + 2)) with the weights folded in (pole nodes last, real part of
+    their weight) and (3, n_f, 2 N_FACTORS) the imaginary parts of the two pole columns (pi times the
+    residue factors). Column N_FACTORS m + i pairs with row N_FACTORS m + i of
+    :func:`correction_source_factors`.
+    """
+    nf = y.size
+    nm = mu.size
+    nc = N_FACTORS * (nm + 2)
+    fr = np.zeros((3, nf, nc))
+    fi = np.zeros((3, nf, 2 * N_FACTORS))
+    even = s > 0.0
+    for m in range(nm):
+        u = mu[m]
+        q = math.exp(-2.0 * u * h)
+        den = -u * math.expm1(-2.0 * u * h) - nu * (1.0 + q)
+        pre = w[m] * (u + nu) / (u * den)
+        t1 = -(u + nu) / (u - nu)
+        col = N_FACTORS * m
+        for i in range(nf):
+            a1 = math.exp(u * (z[i] - h))
+            b = math.exp(-u * (z[i] + h))
+            d = math.exp(-u * (z[i] + 2.0 * h))
+            if even:
+                tr = math.cos(u * y[i])
+                ty = -u * math.sin(u * y[i])
+            else:
+                tr = math.sin(u * y[i])
+                ty = u * math.cos(u * y[i])
+            f1 = pre * (t1 * a1 - b)
+            f2 = -pre * a1
+            f3 = -pre * d
+            fr[0, i, col] = f1 * tr
+            fr[0, i, col + 1] = f2 * tr
+            fr[0, i, col + 2] = f3 * tr
+            fr[1, i, col] = f1 * ty
+            fr[1, i, col + 1] = f2 * ty
+            fr[1, i, col + 2] = f3 * ty
+            fr[2, i, col] = pre * u * (t1 * a1 + b) * tr
+            fr[2, i, col + 1] = f2 * u * tr
+            fr[2, i, col + 2] = -f3 * u * tr
+    # the pole at mu = k: residue (k + nu) / (k Den'(k)) [-exp(k Z1) - e2 - e3 - e4] cos(k x)
+    q = math.exp(-2.0 * k * h)
+    dden = -math.expm1(-2.0 * k * h) + 2.0 * h * q * (k + nu)
+    prek = (k + nu) / (k * dden)
+    for p in range(2):
+        u = k if p == 0 else nu
+        col = N_FACTORS * (nm + p)
+        for i in range(nf):
+            if even:
+                tr = math.cos(u * y[i])
+                ty = -u * math.sin(u * y[i])
+            else:
+                tr = math.sin(u * y[i])
+                ty = u * math.cos(u * y[i])
+            if p == 0:
+                ez = math.exp(k * z[i])
+                bb = math.exp(-2.0 * k * (z[i] + h))
+                f = (-prek * ez * (1.0 + bb), -prek * math.exp(k * (z[i] - h)),
+                     -prek * math.exp(-k * (z[i] + 2.0 * h)))
+                fz = (-prek * k * ez * (1.0 - bb), k * f[1], -k * f[2])
+            else:  # the pole at mu = nu: residue 2 exp(nu Z1) cos(nu x)
+                en = 2.0 * math.exp(nu * z[i])
+                f = (en, 0.0, 0.0)
+                fz = (nu * en, 0.0, 0.0)
+            wt = wk if p == 0 else wn
+            for j in range(N_FACTORS):
+                for part in range(2):
+                    c = wt.real if part == 0 else wt.imag
+                    vals = (c * f[j] * tr, c * f[j] * ty, c * fz[j] * tr)
+                    for r in range(3):
+                        if part == 0:
+                            fr[r, i, col + j] = vals[r]
+                        else:
+                            fi[r, i, N_FACTORS * p + j] = vals[r]
+    return fr, fi
+
+
+@njit(cache=True)
+def correction_source_factors(eta, zeta, mu, nu, h, k, s):
+    """Source-point factors (N_FACTORS (M + 2), n_s) of the correction on the shared nodes, the mirror
+    source (-eta, weight s) included; rows as the columns of :func:`correction_field_factors`."""
+    ns = eta.size
+    nm = mu.size
+    out = np.zeros((N_FACTORS * (nm + 2), ns))
+    even = s > 0.0
+    for m in range(nm + 2):
+        u = mu[m] if m < nm else (k if m == nm else nu)
+        row = N_FACTORS * m
+        for j in range(ns):
+            tr = 2.0 * (math.cos(u * eta[j]) if even else math.sin(u * eta[j]))
+            if m < nm:
+                out[row, j] = tr * math.exp(u * (zeta[j] - h))
+            else:
+                out[row, j] = tr * math.exp(u * zeta[j])
+            if m <= nm:
+                out[row + 1, j] = tr * math.exp(-u * (zeta[j] + h))
+                out[row + 2, j] = tr * math.exp(-u * (zeta[j] + 2.0 * h))
+    return out
