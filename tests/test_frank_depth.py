@@ -113,3 +113,35 @@ def test_chunked_finite_depth_solve_equals_one_call(monkeypatch):
     assert frank_depth.DEPTH_CHUNK > omega.size > 4
     assert np.array_equal(chunked.added_mass, whole.added_mass)
     assert np.array_equal(chunked.damping, whole.damping)
+
+
+@pytest.mark.parametrize("contour", _sections() + [lewis_contour(2.0, 1.0, 0.98, n=41, name="box")],
+                         ids=lambda c: c.name)
+def test_shared_quadrature_equals_the_per_pair_quadrature(contour, monkeypatch):
+    """The solver's regular part of G_h (one mu quadrature shared by the whole section, separable
+    factors and a matrix product) against the per-pair adaptive quadrature (``reference=True``, each
+    field point / Gauss point pair its own integral, John's series beyond |y - eta| = h/2): added mass
+    and damping within 1e-5 of each curve's peak, h/T = 1.1 .. 50, k h = 0.1 .. 20."""
+    import functools
+
+    from striptheory.sections import frank_depth
+    from striptheory.waves import finite_depth_wave_number
+
+    t = contour.draught
+    fast_solver = frank_depth.solve_both_depth
+    for h_over_t in (1.1, 1.5, 4.0, 50.0):
+        h = h_over_t * t
+        kh = np.array([0.1, 0.5, 2.0, 8.0, 20.0])
+        omega = np.sqrt(G * kh / h * np.tanh(kh))
+        np.testing.assert_allclose(finite_depth_wave_number(omega, h, G) * h, kh, rtol=1e-9)
+        out = []
+        for solver in (fast_solver, functools.partial(fast_solver, reference=True)):
+            monkeypatch.setattr(frank_depth, "solve_both_depth", solver)
+            out.append(solve_frank(contour, omega, rho=RHO, g=G, n_panels=30, water_depth=h))
+        fast, ref = out
+        for name in ("added_mass", "damping"):
+            a, b = getattr(fast, name), getattr(ref, name)
+            for j, k in ((0, 0), (1, 1), (2, 2), (0, 2)):
+                peak = np.abs(b[:, j, k]).max()
+                np.testing.assert_allclose(a[:, j, k], b[:, j, k], rtol=0, atol=1e-5 * peak,
+                                           err_msg=f"{name}[{j}{k}] h/T = {h_over_t}")

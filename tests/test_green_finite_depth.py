@@ -127,3 +127,38 @@ def test_deep_water_limit():
         nu, k, kn = wave_numbers(omega, h, G)
         diffs.append(abs(green_finite_depth(*p, nu, h, k, kn)[0] - deep_green(*p, nu)[0]))
     assert diffs[0] < 1e-5 and diffs[1] == pytest.approx(diffs[0] / 100.0, rel=0.05)
+
+
+@pytest.mark.parametrize("h", [1.1, 1.5, 4.0, 50.0])
+def test_section_correction_matrices_equal_the_pairwise_correction(h):
+    """The correction D = G_h - G_deep - ln r_b between every field point and every source point of a
+    section (one shared mu quadrature, separable factors, a matrix product: the section solver's path)
+    equals the per-pair depth_correction (its own adaptive quadrature, John's series for |x| >= h/2),
+    the mirror source (-eta, weight s) included: value and gradient to 1e-9, k h = 0.1 .. 20."""
+    from striptheory.sections.green_finite_depth import (
+        N_FACTORS,
+        correction_field_factors,
+        correction_nodes,
+        correction_source_factors,
+        depth_correction,
+    )
+
+    draught, half_breadth = 1.0, 1.25
+    rng = np.random.default_rng(7)
+    y, eta = rng.uniform(0.0, half_breadth, (2, 12))
+    z, zeta = rng.uniform(-draught, 0.0, (2, 12))
+    z[0] = zeta[0] = 0.0  # on the free surface (lid points)
+    for kh in (0.1, 1.0, 5.0, 20.0):
+        nu = kh / h * math.tanh(kh)
+        _, k, kn = wave_numbers(math.sqrt(nu * G), h, G)
+        for s in (1.0, -1.0):
+            mu, w, wk, wn, const = correction_nodes(nu, h, k, 2.0 * half_breadth, 2.0 * h - draught)
+            fr, fi = correction_field_factors(y, z, mu, w, wk, wn, nu, h, k, s)
+            src = correction_source_factors(eta, zeta, mu, nu, h, k, s)
+            fast = fr @ src + 1j * (fi @ src[-2 * N_FACTORS:])
+            fast[0] += const * (1.0 + s)
+            for i in range(y.size):
+                for j in range(eta.size):
+                    ref = (np.array(depth_correction(y[i], z[i], eta[j], zeta[j], nu, h, k, kn))
+                           + s * np.array(depth_correction(y[i], z[i], -eta[j], zeta[j], nu, h, k, kn)))
+                    assert np.abs(fast[:, i, j] - ref).max() < 1e-9 * max(1.0, np.abs(ref).max()), (kh, s, i, j)
