@@ -151,14 +151,15 @@ def test_section_correction_matrices_equal_the_pairwise_correction(h):
     for kh in (0.1, 1.0, 5.0, 20.0):
         nu = kh / h * math.tanh(kh)
         _, k, kn = wave_numbers(math.sqrt(nu * G), h, G)
-        for s in (1.0, -1.0):
-            mu, w, wk, wn, const = correction_nodes(nu, h, k, 2.0 * half_breadth, 2.0 * h - draught)
-            fr, fi = correction_field_factors(y, z, mu, w, wk, wn, nu, h, k, s)
-            src = correction_source_factors(eta, zeta, mu, nu, h, k, s)
-            fast = fr @ src + 1j * (fi @ src[-2 * N_FACTORS:])
+        mu, w, wk, wn, const = correction_nodes(nu, h, k, 2.0 * half_breadth, 2.0 * h - draught)
+        fr, fi = correction_field_factors(y, z, mu, w, wk, wn, nu, h, k)
+        src = correction_source_factors(eta, zeta, mu, nu, h, k)
+        for p, s in enumerate((1.0, -1.0)):
+            fast = fr[p] @ src[p] + 1j * (fi[p] @ src[p, -2 * N_FACTORS:])
             fast[0] += const * (1.0 + s)
             for i in range(y.size):
                 for j in range(eta.size):
                     ref = (np.array(depth_correction(y[i], z[i], eta[j], zeta[j], nu, h, k, kn))
                            + s * np.array(depth_correction(y[i], z[i], -eta[j], zeta[j], nu, h, k, kn)))
-                    assert np.abs(fast[:, i, j] - ref).max() < 1e-9 * max(1.0, np.abs(ref).max()), (kh, s, i, j)
+                    scale = max(1.0, np.abs(ref).max())
+                    assert np.abs(fast[:, i, j] - ref).max() < 1e-9 * scale, (kh, s, i, j)

@@ -34,7 +34,7 @@ from numba import njit
 
 from striptheory.sections.frank import _wave_rows, hull_row, lid_row, panel_frame, wave_row_buffers
 from striptheory.sections.frank_fast import lid_weight, rankine_hull
-from striptheory.sections.green import rankine_segment
+from striptheory.sections.green import rankine_segment, wave_panel, wave_vertex_values
 from striptheory.sections.green_finite_depth import (
     N_FACTORS,
     N_MODES,
@@ -98,28 +98,69 @@ def _depth_rows(py, pz, vy, vz, lid_y, n_lid, s, nu, h, k, kn, pot, gy, gz):
 
 
 @njit(cache=True)
-def _bottom_image_rows(py, pz, vy, vz, lid_y, n_lid, s, h, pot, gy, gz):
-    """Add ``ln r_b`` (the source's image in the sea bed, closed form on the reflected panel and its
-    mirror in y = 0) of every unknown to the field point P."""
+def _bottom_image_rows(py, pz, vy, bz_, lid_y, bl_, n_lid, rows):
+    """Add ``ln r_b`` of every unknown (the source's image in the sea bed: the panel reflected in
+    z = -h, vertices ``(vy, bz_)`` for the hull and ``(lid_y, bl_)`` for the lid, in closed form, and
+    its mirror in y = 0) to the field point P for both parities: ``rows`` (2, 3, n + n_lid) complex
+    (s = +1 then -1; potential, d/dy, d/dz)."""
     n = vy.size - 1
     for j in range(n + n_lid):
-        ay, az, by, bz, _ln = _unknown_segment(vy, vz, lid_y, j)
-        for m in range(2):
-            sg = 1.0 if m == 0 else -1.0
-            w = 1.0 if m == 0 else s
-            v, vyy, vzz = rankine_segment(py, pz, sg * ay, -2.0 * h - az, sg * by, -2.0 * h - bz, False)
-            pot[j] += w * v
-            gy[j] += w * vyy
-            gz[j] += w * vzz
+        if j < n:
+            ay, az, by, bz = vy[j], bz_[j], vy[j + 1], bz_[j + 1]
+        else:
+            ay, az, by, bz = lid_y[j - n], bl_, lid_y[j - n + 1], bl_
+        v1, y1, z1 = rankine_segment(py, pz, ay, az, by, bz, False)
+        v2, y2, z2 = rankine_segment(py, pz, -ay, az, -by, bz, False)
+        rows[0, 0, j] += v1 + v2
+        rows[0, 1, j] += y1 + y2
+        rows[0, 2, j] += z1 + z2
+        rows[1, 0, j] += v1 - v2
+        rows[1, 1, j] += y1 - y2
+        rows[1, 2, j] += z1 - z2
 
 
 @njit(cache=True)
-def depth_correction_matrices(fy, fz, vy, vz, lid_y, n_lid, s, nu, h, k):
+def _wave_rows_both(py, pz, kk, vy, vz, lid_y, n_lid, fh, eh, lh, fm, em, lm, fl, el, ll, fml, eml, lml,
+                    rows):
+    """The deep-water wave part of :func:`striptheory.sections.frank._wave_rows` for both parities at
+    once (the vertex values of the panels and of their mirrors are shared): ``rows`` (2, 3, n + n_lid)
+    complex, overwritten (s = +1 then -1; potential, d/dy, d/dz)."""
+    n = vy.size - 1
+    wave_vertex_values(py, pz, vy, vz, kk, fh, eh, lh)
+    wave_vertex_values(py, pz, -vy, vz, kk, fm, em, lm)
+    for j in range(n):
+        dy = vy[j + 1] - vy[j]
+        dz = vz[j + 1] - vz[j]
+        ln = math.hypot(dy, dz)
+        c = complex(dz / ln, -dy / ln)
+        cm = complex(dz / ln, dy / ln)
+        a = wave_panel(fh[j], fh[j + 1], eh[j], eh[j + 1], lh[j], lh[j + 1], c, kk)
+        b = wave_panel(fm[j], fm[j + 1], em[j], em[j + 1], lm[j], lm[j + 1], cm, kk)
+        for r in range(3):
+            rows[0, r, j] = complex(a[2 * r] + b[2 * r], a[2 * r + 1] + b[2 * r + 1])
+            rows[1, r, j] = complex(a[2 * r] - b[2 * r], a[2 * r + 1] - b[2 * r + 1])
+    if n_lid > 0:
+        zl = np.zeros(lid_y.size)
+        wave_vertex_values(py, pz, lid_y, zl, kk, fl, el, ll)
+        wave_vertex_values(py, pz, -lid_y, zl, kk, fml, eml, lml)
+        c = complex(0.0, -1.0)
+        cm = complex(0.0, 1.0)
+        for j in range(n_lid):
+            a = wave_panel(fl[j], fl[j + 1], el[j], el[j + 1], ll[j], ll[j + 1], c, kk)
+            b = wave_panel(fml[j], fml[j + 1], eml[j], eml[j + 1], lml[j], lml[j + 1], cm, kk)
+            for r in range(3):
+                rows[0, r, n + j] = complex(a[2 * r] + b[2 * r], a[2 * r + 1] + b[2 * r + 1])
+                rows[1, r, n + j] = complex(a[2 * r] - b[2 * r], a[2 * r + 1] - b[2 * r + 1])
+
+
+@njit(cache=True)
+def depth_correction_matrices(fy, fz, vy, vz, lid_y, n_lid, nu, h, k):
     """The regular part ``G_h - G_deep - ln r_b`` of the influence of every unknown (hull panels, then
-    lid panels; each with its mirror in y = 0, weight s) on every field point (fy, fz): value, d/dy,
-    d/dz, each complex (n_f, n + n_lid), by :data:`N_GAUSS`-point Gauss-Legendre on the panels and the
-    section's shared mu quadrature (:func:`striptheory.sections.green_finite_depth.correction_nodes`):
-    two thin factor matrices and one matrix product."""
+    lid panels; each with its mirror in y = 0, weight s) on every field point (fy, fz), both parities:
+    complex (2, 3, n_f, n + n_lid) (s = +1 then -1; value, d/dy, d/dz), by :data:`N_GAUSS`-point
+    Gauss-Legendre on the panels and the section's shared mu quadrature
+    (:func:`striptheory.sections.green_finite_depth.correction_nodes`): two thin factor matrices and
+    one matrix product per parity."""
     n = vy.size - 1
     nu_ = n + n_lid
     ng = _GX.size
@@ -138,24 +179,26 @@ def depth_correction_matrices(fy, fz, vy, vz, lid_y, n_lid, s, nu, h, k):
     y_max = max(np.abs(qy).max(), np.abs(fy).max())
     z_span = max(fz.max(), qz.max()) - min(fz.min(), qz.min())
     mu, w, wk, wn, const = correction_nodes(nu, h, k, 2.0 * y_max, 2.0 * h - z_span)
-    src = correction_source_factors(qy, qz, mu, nu, h, k, s)
-    nc = src.shape[0]
-    sint = np.zeros((nc, nu_))
-    for r in range(nc):
-        for j in range(nu_):
-            acc = 0.0
-            for g in range(ng):
-                acc += qw[j * ng + g] * src[r, j * ng + g]
-            sint[r, j] = acc
-    fr, fi = correction_field_factors(fy, fz, mu, w, wk, wn, nu, h, k, s)
+    src = correction_source_factors(qy, qz, mu, nu, h, k)
+    nc = src.shape[1]
+    fr, fi = correction_field_factors(fy, fz, mu, w, wk, wn, nu, h, k)
     nf = fy.size
-    re = np.dot(fr.reshape(3 * nf, nc), sint)
-    im = np.dot(fi.reshape(3 * nf, 2 * N_FACTORS), np.ascontiguousarray(sint[nc - 2 * N_FACTORS:]))
-    out = (re + 1j * im).reshape(3, nf, nu_)
-    for i in range(nf):
-        for j in range(nu_):
-            out[0, i, j] += const * (1.0 + s) * lens[j]
-    return out[0], out[1], out[2]
+    out = np.empty((2, 3, nf, nu_), dtype=np.complex128)
+    for p in range(2):
+        sint = np.zeros((nc, nu_))  # the source factors integrated over the panels
+        for r in range(nc):
+            for j in range(nu_):
+                acc = 0.0
+                for g in range(ng):
+                    acc += qw[j * ng + g] * src[p, r, j * ng + g]
+                sint[r, j] = acc
+        re = np.dot(fr[p].reshape(3 * nf, nc), sint)
+        im = np.dot(fi[p].reshape(3 * nf, 2 * N_FACTORS), np.ascontiguousarray(sint[nc - 2 * N_FACTORS:]))
+        out[p] = (re + 1j * im).reshape(3, nf, nu_)
+    for j in range(nu_):  # the pair-independent constant, (1 + s) times: the even parity only
+        for i in range(nf):
+            out[0, 0, i, j] += 2.0 * const * lens[j]
+    return out
 
 
 @njit(cache=True)
@@ -179,14 +222,106 @@ def _far_field_row(vy, vz, lid_y, n_lid, s, k, h, out):
 
 
 @njit(cache=True)
-def frank_depth_kernel(vy, vz, curv, lid_y, lid_on, lid_full, kks, ks, h, s, rhs, reference=False):
-    """Symmetric (s = +1) or antisymmetric (s = -1) Frank problem in water of depth ``h``.
+def _solve_modes(amat, pmat, ffar, n, nu, x, rhs, k, phi_w, hplus_w):
+    """Solve the plain (hull unknowns only) and the lid system, blended with the lid weight ``x``:
+    adds to ``phi_w`` (n, n_r) the potentials at the mid-points and to ``hplus_w`` (n_r,) the far-field
+    coefficient."""
+    n_r = rhs.shape[1]
+    for mode in range(2):  # plain (hull unknowns only), then with the lid
+        c = 1.0 - x if mode == 0 else x
+        if c == 0.0:
+            continue
+        m = n if mode == 0 else nu
+        b = np.zeros((m, n_r), dtype=np.complex128)
+        b[:n, :] = rhs
+        sigma = np.linalg.solve(np.ascontiguousarray(amat[:m, :m]), b)
+        for i in range(n):
+            for r in range(n_r):
+                acc = 0j
+                for j in range(m):
+                    acc += pmat[i, j] * sigma[j, r]
+                phi_w[i, r] += c * acc
+        for r in range(n_r):
+            acc = 0j
+            for j in range(m):
+                acc += ffar[j] * sigma[j, r]
+            hplus_w[r] += c * complex(0.0, -math.pi / k) * acc
+
+
+@njit(cache=True)
+def frank_depth_kernel_fast(vy, vz, curv, lid_y, lid_on, lid_full, kks, ks, h, rhs_s, rhs_a):
+    """Both parities of the Frank problem in water of depth ``h`` (the solver's path).
+
+    As :func:`frank_depth_kernel` (same discretisation and equations) for s = +1 with ``rhs_s`` and
+    s = -1 with ``rhs_a`` at once: the deep-water vertex values, the bottom images and the shared mu
+    quadrature of the regular part (:func:`depth_correction_matrices`) serve both parities.
+
+    Returns
+    -------
+    phi_s, phi_a : (n_w, n, n_r) potentials; hplus_s, hplus_a : (n_w, n_r) far-field coefficients;
+    weight : (n_w,) lid weight.
+    """
+    n = vy.size - 1
+    n_lid_all = lid_y.size - 1
+    n_w = kks.size
+    prank_s, drank_s = rankine_hull(vy, vz, 1.0, curv)
+    prank_a, drank_a = rankine_hull(vy, vz, -1.0, curv)
+    my, mz, lny, lnz, _plen, lmy = panel_frame(vy, vz, lid_y)
+    fh, eh, lh, fm, em, lm, fl, el, ll, fml, eml, lml = wave_row_buffers(n, lid_y.size)
+    bz_ = -2.0 * h - vz  # the hull panels reflected in the sea bed; the lid's image is at z = -2h
+    phi_s = np.zeros((n_w, n, rhs_s.shape[1]), dtype=np.complex128)
+    phi_a = np.zeros((n_w, n, rhs_a.shape[1]), dtype=np.complex128)
+    hplus_s = np.zeros((n_w, rhs_s.shape[1]), dtype=np.complex128)
+    hplus_a = np.zeros((n_w, rhs_a.shape[1]), dtype=np.complex128)
+    weight = np.zeros(n_w)
+    for w in range(n_w):
+        kk = kks[w]
+        k = ks[w]
+        x = lid_weight(kk, lid_on, lid_full) if n_lid_all > 0 else 0.0
+        weight[w] = x
+        n_lid = n_lid_all if x > 0.0 else 0
+        nu = n + n_lid
+        fy = np.concatenate((my, lmy[:n_lid]))
+        fz = np.concatenate((mz, np.zeros(n_lid)))
+        corr = depth_correction_matrices(fy, fz, vy, vz, lid_y, n_lid, kk, h, k)
+        amat_s = np.zeros((nu, nu), dtype=np.complex128)
+        amat_a = np.zeros((nu, nu), dtype=np.complex128)
+        pmat_s = np.zeros((n, nu), dtype=np.complex128)
+        pmat_a = np.zeros((n, nu), dtype=np.complex128)
+        rows = np.empty((2, 3, nu), dtype=np.complex128)
+        for i in range(nu):
+            py = fy[i]
+            pz = fz[i]
+            _wave_rows_both(py, pz, kk, vy, vz, lid_y, n_lid, fh, eh, lh, fm, em, lm, fl, el, ll, fml, eml,
+                            lml, rows)
+            _bottom_image_rows(py, pz, vy, bz_, lid_y, -2.0 * h, n_lid, rows)
+            rows += corr[:, :, i, :]
+            if i < n:
+                hull_row(amat_s, pmat_s, i, rows[0, 0], rows[0, 1], rows[0, 2], lny[i], lnz[i], nu, prank_s,
+                         drank_s)
+                hull_row(amat_a, pmat_a, i, rows[1, 0], rows[1, 1], rows[1, 2], lny[i], lnz[i], nu, prank_a,
+                         drank_a)
+            else:  # G_h obeys G_z = K G on z = 0 as the deep-water G does
+                lid_row(amat_s, i, kk, rows[0, 0], nu)
+                lid_row(amat_a, i, kk, rows[1, 0], nu)
+        ffar = np.zeros(nu, dtype=np.complex128)
+        _far_field_row(vy, vz, lid_y, n_lid, 1.0, k, h, ffar)
+        _solve_modes(amat_s, pmat_s, ffar, n, nu, x, rhs_s, k, phi_s[w], hplus_s[w])
+        _far_field_row(vy, vz, lid_y, n_lid, -1.0, k, h, ffar)
+        _solve_modes(amat_a, pmat_a, ffar, n, nu, x, rhs_a, k, phi_a[w], hplus_a[w])
+    return phi_s, phi_a, hplus_s, hplus_a, weight
+
+
+@njit(cache=True)
+def frank_depth_kernel(vy, vz, curv, lid_y, lid_on, lid_full, kks, ks, h, s, rhs):
+    """Symmetric (s = +1) or antisymmetric (s = -1) Frank problem in water of depth ``h``, the regular
+    part of G_h pair by pair (:func:`_depth_rows`: each field point / Gauss point pair its own adaptive
+    mu quadrature or John's series; some 10-30 times slower than :func:`frank_depth_kernel_fast`,
+    kept as its reference).
 
     Parameters as :func:`striptheory.sections.frank.frank_kernel`, plus ``ks`` (n_w,) the finite-depth
     wave numbers (``k tanh(kh) = K``), ``h`` [m] and the lid blend ``lid_on``, ``lid_full`` of
     :func:`striptheory.sections.frank_fast.lid_weight` (``lid_y`` has at least one panel).
-    ``reference``: the regular part of G_h pair by pair (:func:`_depth_rows`, each pair its own mu
-    quadrature, some 30-100 times slower) instead of :func:`depth_correction_matrices`.
 
     Returns
     -------
@@ -213,48 +348,19 @@ def frank_depth_kernel(vy, vz, curv, lid_y, lid_on, lid_full, kks, ks, h, s, rhs
         nu = n + n_lid
         amat = np.zeros((nu, nu), dtype=np.complex128)
         pmat = np.zeros((n, nu), dtype=np.complex128)
-        if not reference:
-            fy = np.concatenate((my, lmy[:n_lid]))
-            fz = np.concatenate((mz, np.zeros(n_lid)))
-            dv, dy, dz = depth_correction_matrices(fy, fz, vy, vz, lid_y, n_lid, s, kk, h, k)
-        for i in range(n + n_lid):
-            py = my[i] if i < n else lmy[i - n]
-            pz = mz[i] if i < n else 0.0
-            pot, gy, gz = _wave_rows(py, pz, kk, s, vy, vz, lid_y, n_lid,
+        for i in range(n):
+            pot, gy, gz = _wave_rows(my[i], mz[i], kk, s, vy, vz, lid_y, n_lid,
                                      fh, eh, lh, fm, em, lm, fl, el, ll, fml, eml, lml)
-            if reference:
-                _depth_rows(py, pz, vy, vz, lid_y, n_lid, s, kk, h, k, kn, pot, gy, gz)
-            else:
-                _bottom_image_rows(py, pz, vy, vz, lid_y, n_lid, s, h, pot, gy, gz)
-                for j in range(nu):
-                    pot[j] += dv[i, j]
-                    gy[j] += dy[i, j]
-                    gz[j] += dz[i, j]
-            if i < n:
-                hull_row(amat, pmat, i, pot, gy, gz, lny[i], lnz[i], nu, prank, drank)
-            else:  # G_h obeys G_z = K G on z = 0 as the deep-water G does
-                lid_row(amat, i, kk, pot, nu)
+            _depth_rows(my[i], mz[i], vy, vz, lid_y, n_lid, s, kk, h, k, kn, pot, gy, gz)
+            hull_row(amat, pmat, i, pot, gy, gz, lny[i], lnz[i], nu, prank, drank)
+        for i in range(n_lid):
+            pot, gy, gz = _wave_rows(lmy[i], 0.0, kk, s, vy, vz, lid_y, n_lid,
+                                     fh, eh, lh, fm, em, lm, fl, el, ll, fml, eml, lml)
+            _depth_rows(lmy[i], 0.0, vy, vz, lid_y, n_lid, s, kk, h, k, kn, pot, gy, gz)
+            lid_row(amat, n + i, kk, pot, nu)  # G_h obeys G_z = K G on z = 0 as the deep-water G does
         ffar = np.zeros(nu, dtype=np.complex128)
         _far_field_row(vy, vz, lid_y, n_lid, s, k, h, ffar)
-        for mode in range(2):  # plain (hull unknowns only), then with the lid
-            c = 1.0 - x if mode == 0 else x
-            if c == 0.0:
-                continue
-            m = n if mode == 0 else nu
-            b = np.zeros((m, n_r), dtype=np.complex128)
-            b[:n, :] = rhs
-            sigma = np.linalg.solve(np.ascontiguousarray(amat[:m, :m]), b)
-            for i in range(n):
-                for r in range(n_r):
-                    acc = 0j
-                    for j in range(m):
-                        acc += pmat[i, j] * sigma[j, r]
-                    phi[w, i, r] += c * acc
-            for r in range(n_r):
-                acc = 0j
-                for j in range(m):
-                    acc += ffar[j] * sigma[j, r]
-                hplus[w, r] += c * complex(0.0, -math.pi / k) * acc
+        _solve_modes(amat, pmat, ffar, n, nu, x, rhs, k, phi[w], hplus[w])
     return phi, hplus, weight
 
 
@@ -325,7 +431,8 @@ def solve_both_depth(panels, wave_numbers, rhs_s, rhs_a, lid_from, curv, water_d
     """The even and odd problems in water of depth ``water_depth``, returning what
     :func:`striptheory.sections.frank.solve_both` returns (potentials, far-field coefficients, lid
     weight, the K -> inf potentials in depth h). ``rhs``: (n, n_r) port normal velocities;
-    ``reference``: the per-pair quadrature of the regular part (:func:`frank_depth_kernel`)."""
+    ``reference``: the per-pair quadrature of the regular part (:func:`frank_depth_kernel`, for
+    verification) instead of :func:`frank_depth_kernel_fast`."""
     from striptheory.waves import finite_depth_wave_number
 
     kk = np.ascontiguousarray(wave_numbers, dtype=float)
@@ -334,21 +441,26 @@ def solve_both_depth(panels, wave_numbers, rhs_s, rhs_a, lid_from, curv, water_d
     lid_y = panels.lid_y if panels.lid_y.size > 1 else np.array([0.0, float(panels.vy[-1])])
     from striptheory.interrupts import compiled_section
 
-    out = []
     h = float(water_depth)
-    for parity, rhs in ((1.0, rhs_s), (-1.0, rhs_a)):
-        r = np.ascontiguousarray(np.asarray(rhs, dtype=np.complex128).reshape(panels.n, -1))
-        parts = []
-        for lo in range(0, kk.size, DEPTH_CHUNK):  # each wave number on its own: Ctrl-C between chunks
-            hi = lo + DEPTH_CHUNK
-            with compiled_section():
-                parts.append(frank_depth_kernel(panels.vy, panels.vz, curv, lid_y, float(lid_from[0]),
-                                                float(lid_from[1]), kk[lo:hi], ks[lo:hi], h, parity, r,
-                                                bool(reference)))
-        phi, hplus, weight = (np.concatenate([p[i] for p in parts]) for i in range(3))
+    lid_on, lid_full = float(lid_from[0]), float(lid_from[1])
+    r_s, r_a = (np.ascontiguousarray(np.asarray(r, dtype=np.complex128).reshape(panels.n, -1))
+                for r in (rhs_s, rhs_a))
+    geo = (panels.vy, panels.vz, curv, lid_y, lid_on, lid_full)
+    parts = []
+    for lo in range(0, kk.size, DEPTH_CHUNK):  # each wave number on its own: Ctrl-C between chunks
+        sl = slice(lo, lo + DEPTH_CHUNK)
+        with compiled_section():
+            if reference:
+                ps, hs, weight = frank_depth_kernel(*geo, kk[sl], ks[sl], h, 1.0, r_s)
+                pa, ha, _ = frank_depth_kernel(*geo, kk[sl], ks[sl], h, -1.0, r_a)
+                parts.append((ps, pa, hs, ha, weight))
+            else:
+                parts.append(frank_depth_kernel_fast(*geo, kk[sl], ks[sl], h, r_s, r_a))
+    phi_s, phi_a, h_s, h_a, weight = (np.concatenate([p[i] for p in parts]) for i in range(5))
+    inf = []
+    for parity, r in ((1.0, r_s), (-1.0, r_a)):
         with compiled_section():
             re = frank_depth_kernel_inf(panels.vy, panels.vz, curv, parity, h, np.ascontiguousarray(r.real))
             im = frank_depth_kernel_inf(panels.vy, panels.vz, curv, parity, h, np.ascontiguousarray(r.imag))
-        out.append((phi, hplus, weight, re + 1j * im))
-    (phi_s, h_s, weight, inf_s), (phi_a, h_a, _, inf_a) = out
-    return phi_s, phi_a, h_s, h_a, weight, inf_s, inf_a
+        inf.append(re + 1j * im)
+    return phi_s, phi_a, h_s, h_a, weight, inf[0], inf[1]

@@ -301,8 +301,8 @@ def wave_numbers(omega: float, h: float, g: float = 9.81, n: int = N_MODES):
 # :func:`correction_source_factors`).
 
 #: panels of the shared quadrature no longer than OSCILLATION / x_max (x_max the largest |y - eta| of
-#: the section): 8 Gauss points on 2/3 of a period of cos(mu x_max) (the per-pair integral: 1/3)
-OSCILLATION = 4.0
+#: the section): 8 Gauss points on about a period of cos(mu x_max) (the per-pair integral: 1/3)
+OSCILLATION = 6.0
 #: factors per node: three products (see :func:`correction_field_factors`)
 N_FACTORS = 3
 
@@ -345,7 +345,9 @@ def correction_nodes(nu, h, k, x_max, c):
     n_low = len(edges) - 1
     _edges_to(edges, wa, wb, 0.5, 0.0, width)
     n_win = len(edges) - 1
-    _edges_to(edges, wb, wb + 40.0 / c, 1.0, hi, min(5.0 / c, width))
+    # the tail: the integrand is below ~exp(-mu c) / mu beyond the window (the two pole terms cancel
+    # there to ~exp(-2 k h) when k c is large), so [wb, max(40 / c, wb + 10 / c)]
+    _edges_to(edges, wb, max(40.0 / c, wb + 10.0 / c), 1.0, hi, min(5.0 / c, width))
     n_pan = len(edges) - 1
     ng = _GL_X.size
     mu = np.empty(n_pan * ng)
@@ -373,21 +375,20 @@ def correction_nodes(nu, h, k, x_max, c):
 
 
 @njit(cache=True)
-def correction_field_factors(y, z, mu, w, wk, wn, nu, h, k, s):
-    """Field-point factors of the correction on the shared nodes (value, d/dy, d/dz).
+def correction_field_factors(y, z, mu, w, wk, wn, nu, h, k):
+    """Field-point factors of the correction on the shared nodes (value, d/dy, d/dz), both parities.
 
-    ``y, z`` (n_f,) field points, ``mu, w, wk, wn`` from :func:`correction_nodes`, ``s`` the parity.
-    Returns real (3, n_f, N_FACTORS (M + 2)) with the weights folded in (pole nodes last, real part of
-    their weight) and (3, n_f, 2 N_FACTORS) the imaginary parts of the two pole columns (pi times the
-    residue factors). Column N_FACTORS m + i pairs with row N_FACTORS m + i of
-    :func:`correction_source_factors`.
+    ``y, z`` (n_f,) field points, ``mu, w, wk, wn`` from :func:`correction_nodes`.
+    Returns real (2, 3, n_f, N_FACTORS (M + 2)) with the weights folded in (pole nodes last, real part
+    of their weight) and (2, 3, n_f, 2 N_FACTORS) the imaginary parts of the two pole columns (pi times
+    the residue factors); first index: parity s = +1, then s = -1. Column N_FACTORS m + i pairs with
+    row N_FACTORS m + i of :func:`correction_source_factors`.
     """
     nf = y.size
     nm = mu.size
     nc = N_FACTORS * (nm + 2)
-    fr = np.zeros((3, nf, nc))
-    fi = np.zeros((3, nf, 2 * N_FACTORS))
-    even = s > 0.0
+    fr = np.zeros((2, 3, nf, nc))
+    fi = np.zeros((2, 3, nf, 2 * N_FACTORS))
     for m in range(nm):
         u = mu[m]
         q = math.exp(-2.0 * u * h)
@@ -399,24 +400,17 @@ def correction_field_factors(y, z, mu, w, wk, wn, nu, h, k, s):
             a1 = math.exp(u * (z[i] - h))
             b = math.exp(-u * (z[i] + h))
             d = math.exp(-u * (z[i] + 2.0 * h))
-            if even:
-                tr = math.cos(u * y[i])
-                ty = -u * math.sin(u * y[i])
-            else:
-                tr = math.sin(u * y[i])
-                ty = u * math.cos(u * y[i])
-            f1 = pre * (t1 * a1 - b)
-            f2 = -pre * a1
-            f3 = -pre * d
-            fr[0, i, col] = f1 * tr
-            fr[0, i, col + 1] = f2 * tr
-            fr[0, i, col + 2] = f3 * tr
-            fr[1, i, col] = f1 * ty
-            fr[1, i, col + 1] = f2 * ty
-            fr[1, i, col + 2] = f3 * ty
-            fr[2, i, col] = pre * u * (t1 * a1 + b) * tr
-            fr[2, i, col + 1] = f2 * u * tr
-            fr[2, i, col + 2] = -f3 * u * tr
+            cs = math.cos(u * y[i])
+            sn = math.sin(u * y[i])
+            f = (pre * (t1 * a1 - b), -pre * a1, -pre * d)
+            fz = (pre * u * (t1 * a1 + b), -pre * u * a1, pre * u * d)
+            for j in range(N_FACTORS):
+                fr[0, 0, i, col + j] = f[j] * cs
+                fr[0, 1, i, col + j] = -u * f[j] * sn
+                fr[0, 2, i, col + j] = fz[j] * cs
+                fr[1, 0, i, col + j] = f[j] * sn
+                fr[1, 1, i, col + j] = u * f[j] * cs
+                fr[1, 2, i, col + j] = fz[j] * sn
     # the pole at mu = k: residue (k + nu) / (k Den'(k)) [-exp(k Z1) - e2 - e3 - e4] cos(k x)
     q = math.exp(-2.0 * k * h)
     dden = -math.expm1(-2.0 * k * h) + 2.0 * h * q * (k + nu)
@@ -424,54 +418,52 @@ def correction_field_factors(y, z, mu, w, wk, wn, nu, h, k, s):
     for p in range(2):
         u = k if p == 0 else nu
         col = N_FACTORS * (nm + p)
+        wt = wk if p == 0 else wn
         for i in range(nf):
-            if even:
-                tr = math.cos(u * y[i])
-                ty = -u * math.sin(u * y[i])
-            else:
-                tr = math.sin(u * y[i])
-                ty = u * math.cos(u * y[i])
+            cs = math.cos(u * y[i])
+            sn = math.sin(u * y[i])
             if p == 0:
                 ez = math.exp(k * z[i])
                 bb = math.exp(-2.0 * k * (z[i] + h))
-                f = (-prek * ez * (1.0 + bb), -prek * math.exp(k * (z[i] - h)),
-                     -prek * math.exp(-k * (z[i] + 2.0 * h)))
-                fz = (-prek * k * ez * (1.0 - bb), k * f[1], -k * f[2])
+                f2 = -prek * math.exp(k * (z[i] - h))
+                f3 = -prek * math.exp(-k * (z[i] + 2.0 * h))
+                f = (-prek * ez * (1.0 + bb), f2, f3)
+                fz = (-prek * k * ez * (1.0 - bb), k * f2, -k * f3)
             else:  # the pole at mu = nu: residue 2 exp(nu Z1) cos(nu x)
                 en = 2.0 * math.exp(nu * z[i])
                 f = (en, 0.0, 0.0)
                 fz = (nu * en, 0.0, 0.0)
-            wt = wk if p == 0 else wn
             for j in range(N_FACTORS):
                 for part in range(2):
                     c = wt.real if part == 0 else wt.imag
-                    vals = (c * f[j] * tr, c * f[j] * ty, c * fz[j] * tr)
-                    for r in range(3):
+                    v = (c * f[j] * cs, -c * u * f[j] * sn, c * fz[j] * cs,
+                         c * f[j] * sn, c * u * f[j] * cs, c * fz[j] * sn)
+                    for r in range(6):
                         if part == 0:
-                            fr[r, i, col + j] = vals[r]
+                            fr[r // 3, r % 3, i, col + j] = v[r]
                         else:
-                            fi[r, i, N_FACTORS * p + j] = vals[r]
+                            fi[r // 3, r % 3, i, N_FACTORS * p + j] = v[r]
     return fr, fi
 
 
 @njit(cache=True)
-def correction_source_factors(eta, zeta, mu, nu, h, k, s):
-    """Source-point factors (N_FACTORS (M + 2), n_s) of the correction on the shared nodes, the mirror
-    source (-eta, weight s) included; rows as the columns of :func:`correction_field_factors`."""
+def correction_source_factors(eta, zeta, mu, nu, h, k):
+    """Source-point factors (2, N_FACTORS (M + 2), n_s) of the correction on the shared nodes, the
+    mirror source (-eta, weight s) included (first index: s = +1, then s = -1); rows as the columns of
+    :func:`correction_field_factors`."""
     ns = eta.size
     nm = mu.size
-    out = np.zeros((N_FACTORS * (nm + 2), ns))
-    even = s > 0.0
+    out = np.zeros((2, N_FACTORS * (nm + 2), ns))
     for m in range(nm + 2):
         u = mu[m] if m < nm else (k if m == nm else nu)
         row = N_FACTORS * m
         for j in range(ns):
-            tr = 2.0 * (math.cos(u * eta[j]) if even else math.sin(u * eta[j]))
-            if m < nm:
-                out[row, j] = tr * math.exp(u * (zeta[j] - h))
-            else:
-                out[row, j] = tr * math.exp(u * zeta[j])
-            if m <= nm:
-                out[row + 1, j] = tr * math.exp(-u * (zeta[j] + h))
-                out[row + 2, j] = tr * math.exp(-u * (zeta[j] + 2.0 * h))
+            cs = 2.0 * math.cos(u * eta[j])
+            sn = 2.0 * math.sin(u * eta[j])
+            e = (math.exp(u * (zeta[j] - h)) if m < nm else math.exp(u * zeta[j]),
+                 math.exp(-u * (zeta[j] + h)) if m <= nm else 0.0,
+                 math.exp(-u * (zeta[j] + 2.0 * h)) if m <= nm else 0.0)
+            for i in range(N_FACTORS):
+                out[0, row + i, j] = cs * e[i]
+                out[1, row + i, j] = sn * e[i]
     return out
