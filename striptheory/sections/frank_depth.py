@@ -378,17 +378,17 @@ def _log_tanh_ratio(d, a):
 
 
 @njit(cache=True)
-def infinite_frequency_correction(vy, vz, s, h):
+def infinite_frequency_corrections(vy, vz, h):
     """Potential (P) and normal-derivative (D) influence corrections (n, n) of the omega -> inf problem
-    in depth h (phi = 0 on z = 0, phi_z = 0 on z = -h), to be added to those of ``ln r1 - ln r2``.
+    in depth h (phi = 0 on z = 0, phi_z = 0 on z = -h), to be added to those of ``ln r1 - ln r2``, for
+    both parities: ``(P_s, D_s, P_a, D_a)`` (s = +1, then -1).
 
     The image system of that problem (period 4h, alternating signs) sums to
     ``G = ln|tanh(a (w - w_s))| - ln|tanh(a (w - conj w_s))|``, a = pi / (4h), w = y + i z; minus the deep
     limit ``ln r1 - ln r2`` it is regular on the section, integrated by Gauss-Legendre (N_GAUSS points)."""
     n = vy.size - 1
     a = math.pi / (4.0 * h)
-    P = np.zeros((n, n))
-    D = np.zeros((n, n))
+    out = np.zeros((2, 2, n, n))  # (panel, mirror) x (P, D)
     for i in range(n):
         py = 0.5 * (vy[i] + vy[i + 1])
         pz = 0.5 * (vz[i] + vz[i + 1])
@@ -397,33 +397,43 @@ def infinite_frequency_correction(vy, vz, s, h):
         nz = -(vy[i + 1] - vy[i]) / ln_i
         for j in range(n):
             ln = math.hypot(vy[j + 1] - vy[j], vz[j + 1] - vz[j])
-            pv = 0.0
-            dv = 0.0
             for m in range(2):
                 sg = 1.0 if m == 0 else -1.0
-                w = 1.0 if m == 0 else s
+                pv = 0.0
+                dv = 0.0
                 for g in range(_GX.size):
                     t = 0.5 * (1.0 + _GX[g])
                     qy = sg * (vy[j] + t * (vy[j + 1] - vy[j]))
                     qz = vz[j] + t * (vz[j + 1] - vz[j])
                     v1, d1 = _log_tanh_ratio(complex(py - qy, pz - qz), a)
                     v2, d2 = _log_tanh_ratio(complex(py - qy, pz + qz), a)
-                    wg = w * 0.5 * ln * _GW[g]
+                    wg = 0.5 * ln * _GW[g]
                     pv += wg * (v1.real - v2.real)
                     # grad Re f(w) = (Re f', -Im f') for w = y + i z
                     dv += wg * ((d1.real - d2.real) * ny - (d1.imag - d2.imag) * nz)
-            P[i, j] = pv
-            D[i, j] = dv
-    return P, D
+                out[m, 0, i, j] = pv
+                out[m, 1, i, j] = dv
+    return out[0, 0] + out[1, 0], out[0, 1] + out[1, 1], out[0, 0] - out[1, 0], out[0, 1] - out[1, 1]
 
 
 @njit(cache=True)
-def frank_depth_kernel_inf(vy, vz, curv, s, h, rhs):
-    """The omega -> inf problem in depth h: potential (n, n_r) at the port mid-points (real rhs)."""
-    prank, drank = rankine_hull(vy, vz, s, curv)
-    pc, dc = infinite_frequency_correction(vy, vz, s, h)
-    sigma = np.linalg.solve(drank + dc, rhs)
-    return (prank + pc) @ sigma
+def infinite_frequency_correction(vy, vz, s, h):
+    """The parity ``s`` of :func:`infinite_frequency_corrections`: (P, D)."""
+    p_s, d_s, p_a, d_a = infinite_frequency_corrections(vy, vz, h)
+    return (p_s, d_s) if s > 0.0 else (p_a, d_a)
+
+
+@njit(cache=True)
+def frank_depth_kernel_inf(vy, vz, curv, h, rhs_s, rhs_a):
+    """The omega -> inf problem in depth h, both parities: potentials (n, n_r) at the port mid-points
+    for the real right-hand sides ``rhs_s`` (s = +1) and ``rhs_a`` (s = -1)."""
+    p_s, d_s, p_a, d_a = infinite_frequency_corrections(vy, vz, h)
+    out = []
+    for s, pc, dc, rhs in ((1.0, p_s, d_s, rhs_s), (-1.0, p_a, d_a, rhs_a)):
+        prank, drank = rankine_hull(vy, vz, s, curv)
+        sigma = np.linalg.solve(drank + dc, rhs)
+        out.append((prank + pc) @ sigma)
+    return out[0], out[1]
 
 
 def solve_both_depth(panels, wave_numbers, rhs_s, rhs_a, lid_from, curv, water_depth: float, g: float,
@@ -457,10 +467,9 @@ def solve_both_depth(panels, wave_numbers, rhs_s, rhs_a, lid_from, curv, water_d
             else:
                 parts.append(frank_depth_kernel_fast(*geo, kk[sl], ks[sl], h, r_s, r_a))
     phi_s, phi_a, h_s, h_a, weight = (np.concatenate([p[i] for p in parts]) for i in range(5))
-    inf = []
-    for parity, r in ((1.0, r_s), (-1.0, r_a)):
-        with compiled_section():
-            re = frank_depth_kernel_inf(panels.vy, panels.vz, curv, parity, h, np.ascontiguousarray(r.real))
-            im = frank_depth_kernel_inf(panels.vy, panels.vz, curv, parity, h, np.ascontiguousarray(r.imag))
-        inf.append(re + 1j * im)
-    return phi_s, phi_a, h_s, h_a, weight, inf[0], inf[1]
+    ri = [np.ascontiguousarray(np.concatenate((r.real, r.imag), axis=1)) for r in (r_s, r_a)]
+    with compiled_section():
+        inf_s, inf_a = frank_depth_kernel_inf(panels.vy, panels.vz, curv, h, ri[0], ri[1])
+    inf_s = inf_s[:, :r_s.shape[1]] + 1j * inf_s[:, r_s.shape[1]:]
+    inf_a = inf_a[:, :r_a.shape[1]] + 1j * inf_a[:, r_a.shape[1]:]
+    return phi_s, phi_a, h_s, h_a, weight, inf_s, inf_a
