@@ -12,7 +12,11 @@ split into three parts whose panel integrals are each done the robust way:
 * ``ln r_b``, r_b the distance to the image of the source in the sea bed, in closed form
   (:func:`striptheory.sections.green.rankine_segment` on the reflected panel);
 * the rest, ``G_h - G_deep - ln r_b``, regular on and near the section (its nearest singularity is
-  at least 2 (h - T) away), by Gauss-Legendre on each panel (:data:`N_GAUSS` points).
+  at least 2 (h - T) away), by Gauss-Legendre on each panel (:data:`N_GAUSS` points), for all pairs of
+  the section at once by one shared mu quadrature whose integrand separates into field- and
+  source-point factors (:func:`depth_correction_matrices`: a matrix product; docs/finite_depth.md).
+  :func:`frank_depth_kernel` (``solve_both_depth(..., reference=True)``) is the former per-pair path
+  (each pair its own quadrature or John's series), kept as the reference.
 
 The far field of G_h is ``-(pi i / (k N0)) cosh k(z+h) cosh k(zeta+h) exp(i k |y - eta|)``, so the
 radiated wave is ``phi ~ H^+ cosh k(z+h) / cosh(kh) exp(i k y)`` with
@@ -45,8 +49,8 @@ from striptheory.sections.green_finite_depth import (
     evanescent_wave_numbers,
 )
 
-#: wave numbers per compiled call of the finite-depth kernel (~0.05 s each at the default panelling):
-#: Ctrl-C is taken between two calls
+#: wave numbers per compiled call of the finite-depth kernel (~0.005 s each at the default panelling,
+#: the reference path ~0.15 s): Ctrl-C is taken between two calls
 DEPTH_CHUNK = 4
 
 #: Gauss points per panel for the regular part of the finite-depth Green function

@@ -34,6 +34,12 @@ Two representations (x = y - eta, Z1 = z + zeta, Z2 = z - zeta):
   coincide (deep water). Gauss-Legendre on [0, window], the window, and the decaying tail. Used for
   ``|x| < h / 2``, where the series converges slowly.
 
+On a whole section the section solver does not call :func:`depth_correction` pair by pair: with one
+convergence constant c for all pairs the integral's integrand is a sum of products of field- and
+source-point factors, so one shared mu quadrature gives every pair at once (:func:`correction_nodes`,
+:func:`correction_field_factors`, :func:`correction_source_factors`, used by
+:func:`striptheory.sections.frank_depth.depth_correction_matrices`).
+
 The gradients are with respect to the field point (y, z). All kernels are pure functions on floats and
 plain arrays (:func:`depth_correction` is the entry point of the section solver).
 """
