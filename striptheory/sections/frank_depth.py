@@ -182,7 +182,7 @@ def depth_correction_matrices(fy, fz, vy, vz, lid_y, n_lid, nu, h, k):
             qw[j * ng + g] = 0.5 * ln * _GW[g]
     y_max = max(np.abs(qy).max(), np.abs(fy).max())
     z_span = max(fz.max(), qz.max()) - min(fz.min(), qz.min())
-    mu, w, wk, wn, const = correction_nodes(nu, h, k, 2.0 * y_max, 2.0 * h - z_span)
+    mu, w, wk, wn, const = correction_nodes(nu, h, k, max(2.0 * y_max, 1e-9 * h), 2.0 * h - z_span)
     src = correction_source_factors(qy, qz, mu, nu, h, k)
     nc = src.shape[1]
     fr, fi = correction_field_factors(fy, fz, mu, w, wk, wn, nu, h, k)
