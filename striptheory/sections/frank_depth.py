@@ -38,7 +38,7 @@ from numba import njit
 
 from striptheory.sections.frank import _wave_rows, hull_row, lid_row, panel_frame, wave_row_buffers
 from striptheory.sections.frank_fast import lid_weight, rankine_hull
-from striptheory.sections.green import rankine_segment, wave_panel, wave_vertex_values
+from striptheory.sections.green import expe1_fast, expe1_table, log_cut_positive, rankine_segment, wave_panel
 from striptheory.sections.green_finite_depth import (
     N_FACTORS,
     N_MODES,
@@ -124,14 +124,33 @@ def _bottom_image_rows(py, pz, vy, bz_, lid_y, bl_, n_lid, rows):
 
 
 @njit(cache=True)
-def _wave_rows_both(py, pz, kk, vy, vz, lid_y, n_lid, fh, eh, lh, fm, em, lm, fl, el, ll, fml, eml, lml,
-                    rows):
+def _vertex_values_fast(py, pz, vy, vz, kk, table, out_f, out_e, out_l):
+    """:func:`striptheory.sections.green.wave_vertex_values` with exp(W) E1(W) from the node table
+    (:func:`striptheory.sections.green.expe1_fast`, relative error < 1e-9) instead of the series."""
+    for m in range(vy.shape[0]):
+        kw = kk * complex(pz + vz[m], py - vy[m])
+        if kw.imag == 0.0:
+            kw = complex(kw.real, 0.0)
+        e = np.exp(kw)
+        out_e[m] = e
+        sgn = 1.0 if kw.imag >= 0.0 else -1.0
+        out_f[m] = expe1_fast(kw, table) + 1j * math.pi * sgn * e
+        if kw.real == 0.0 and kw.imag == 0.0:
+            out_l[m] = 0.0
+        else:
+            out_l[m] = log_cut_positive(kw)
+
+
+@njit(cache=True)
+def _wave_rows_both(py, pz, kk, vy, vz, lid_y, n_lid, table, fh, eh, lh, fm, em, lm, fl, el, ll, fml, eml,
+                    lml, rows):
     """The deep-water wave part of :func:`striptheory.sections.frank._wave_rows` for both parities at
-    once (the vertex values of the panels and of their mirrors are shared): ``rows`` (2, 3, n + n_lid)
-    complex, overwritten (s = +1 then -1; potential, d/dy, d/dz)."""
+    once (the vertex values of the panels and of their mirrors are shared; exp(W) E1(W) from the node
+    ``table`` of :func:`striptheory.sections.green.expe1_table`): ``rows`` (2, 3, n + n_lid) complex,
+    overwritten (s = +1 then -1; potential, d/dy, d/dz)."""
     n = vy.size - 1
-    wave_vertex_values(py, pz, vy, vz, kk, fh, eh, lh)
-    wave_vertex_values(py, pz, -vy, vz, kk, fm, em, lm)
+    _vertex_values_fast(py, pz, vy, vz, kk, table, fh, eh, lh)
+    _vertex_values_fast(py, pz, -vy, vz, kk, table, fm, em, lm)
     for j in range(n):
         dy = vy[j + 1] - vy[j]
         dz = vz[j + 1] - vz[j]
@@ -145,8 +164,8 @@ def _wave_rows_both(py, pz, kk, vy, vz, lid_y, n_lid, fh, eh, lh, fm, em, lm, fl
             rows[1, r, j] = complex(a[2 * r] - b[2 * r], a[2 * r + 1] - b[2 * r + 1])
     if n_lid > 0:
         zl = np.zeros(lid_y.size)
-        wave_vertex_values(py, pz, lid_y, zl, kk, fl, el, ll)
-        wave_vertex_values(py, pz, -lid_y, zl, kk, fml, eml, lml)
+        _vertex_values_fast(py, pz, lid_y, zl, kk, table, fl, el, ll)
+        _vertex_values_fast(py, pz, -lid_y, zl, kk, table, fml, eml, lml)
         c = complex(0.0, -1.0)
         cm = complex(0.0, 1.0)
         for j in range(n_lid):
@@ -253,12 +272,13 @@ def _solve_modes(amat, pmat, ffar, n, nu, x, rhs, k, phi_w, hplus_w):
 
 
 @njit(cache=True)
-def frank_depth_kernel_fast(vy, vz, curv, lid_y, lid_on, lid_full, kks, ks, h, rhs_s, rhs_a):
+def frank_depth_kernel_fast(vy, vz, curv, lid_y, lid_on, lid_full, kks, ks, h, rhs_s, rhs_a, table):
     """Both parities of the Frank problem in water of depth ``h`` (the solver's path).
 
     As :func:`frank_depth_kernel` (same discretisation and equations) for s = +1 with ``rhs_s`` and
     s = -1 with ``rhs_a`` at once: the deep-water vertex values, the bottom images and the shared mu
-    quadrature of the regular part (:func:`depth_correction_matrices`) serve both parities.
+    quadrature of the regular part (:func:`depth_correction_matrices`) serve both parities; exp(W) E1(W)
+    of the deep-water part from the node ``table`` (:func:`striptheory.sections.green.expe1_table`).
 
     Returns
     -------
@@ -296,8 +316,8 @@ def frank_depth_kernel_fast(vy, vz, curv, lid_y, lid_on, lid_full, kks, ks, h, r
         for i in range(nu):
             py = fy[i]
             pz = fz[i]
-            _wave_rows_both(py, pz, kk, vy, vz, lid_y, n_lid, fh, eh, lh, fm, em, lm, fl, el, ll, fml, eml,
-                            lml, rows)
+            _wave_rows_both(py, pz, kk, vy, vz, lid_y, n_lid, table, fh, eh, lh, fm, em, lm, fl, el, ll, fml,
+                            eml, lml, rows)
             _bottom_image_rows(py, pz, vy, bz_, lid_y, -2.0 * h, n_lid, rows)
             rows += corr[:, :, i, :]
             if i < n:
@@ -460,6 +480,7 @@ def solve_both_depth(panels, wave_numbers, rhs_s, rhs_a, lid_from, curv, water_d
     r_s, r_a = (np.ascontiguousarray(np.asarray(r, dtype=np.complex128).reshape(panels.n, -1))
                 for r in (rhs_s, rhs_a))
     geo = (panels.vy, panels.vz, curv, lid_y, lid_on, lid_full)
+    table = expe1_table()
     parts = []
     for lo in range(0, kk.size, DEPTH_CHUNK):  # each wave number on its own: Ctrl-C between chunks
         sl = slice(lo, lo + DEPTH_CHUNK)
@@ -469,7 +490,7 @@ def solve_both_depth(panels, wave_numbers, rhs_s, rhs_a, lid_from, curv, water_d
                 pa, ha, _ = frank_depth_kernel(*geo, kk[sl], ks[sl], h, -1.0, r_a)
                 parts.append((ps, pa, hs, ha, weight))
             else:
-                parts.append(frank_depth_kernel_fast(*geo, kk[sl], ks[sl], h, r_s, r_a))
+                parts.append(frank_depth_kernel_fast(*geo, kk[sl], ks[sl], h, r_s, r_a, table))
     phi_s, phi_a, h_s, h_a, weight = (np.concatenate([p[i] for p in parts]) for i in range(5))
     ri = [np.ascontiguousarray(np.concatenate((r.real, r.imag), axis=1)) for r in (r_s, r_a)]
     with compiled_section():
