@@ -107,6 +107,24 @@ def pdstrip_sized() -> None:
     wall, cpu = min(r[0] for r in runs), min(r[1] for r in runs)
     print(f"PDStrip-sized: Series 60, 41 stations, 40 x 5 x 3: compute_rao warm {cpu:6.3f} s CPU "
           f"({wall:.3f} s wall; best of 3; target 0.25 s)")
+    frank = default_section_solver("frank")
+    spent = [0.0]
+
+    def timed_solver(contours, w, rho, g):
+        c0 = time.process_time()
+        out = frank(contours, w, rho, g)
+        spent[0] += time.process_time() - c0
+        return out
+
+    split = []
+    for _ in range(3):  # the package's solver, timed (n_section_solves as for it: a given one turns it off)
+        spent[0] = 0.0
+        cpu_all = _timed_cpu(lambda: compute_rao(hull, None, section_solver=timed_solver,
+                                                 n_section_solves=N_SECTION_SOLVES, **kwargs))[1]
+        split.append((cpu_all - spent[0], spent[0]))
+    rest, two_d = min(split)
+    print(f"  of which 2-D solve {two_d:6.3f} s CPU, the rest (strip + equations of motion + dataset) "
+          f"{rest:6.3f} s CPU (best of 3)")
     fresh = min(_timed_cpu(lambda: compute_rao(_fresh_hull("hulls/series60_cb060"), None, **kwargs))[1]
                 for _ in range(3))
     print(f"  on a freshly loaded hull (no memoized hydrostatics, equilibrium, double body): "

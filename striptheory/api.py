@@ -459,7 +459,7 @@ def roll_damping_model(hull, model: StripModel, condition: Condition, options: R
     w = np.maximum(np.abs(omega_e), model.omega[0])
     kw = None
     if ikeda is not None:
-        from striptheory.strip.roll_damping import bilge_keels_from_dict
+        from striptheory.strip.roll_damping import bilge_keels_from_dict, ikeda_hull
         x, contours = _sections(hull, condition.draught, condition.trim)
         try:
             hs = hull.hydrostatics(condition.draught, condition.trim)
@@ -471,10 +471,12 @@ def roll_damping_model(hull, model: StripModel, condition: Condition, options: R
         bk = options.bilge_keels
         if bk is not None:
             bk = bilge_keels_from_dict(bk, source="roll_damping.bilge_keels")
-        kw = dict(sections=list(zip(x, contours, strict=True)), zg=float(condition.cog[2]),
+        sections = list(zip(x, contours, strict=True))
+        kw = dict(sections=sections, zg=float(condition.cog[2]),
                   lpp=float(hull.lpp), beam=float(np.max(model.breadth)), draught=condition.draught,
                   block_coefficient=min(cb, 1.0), midship_coefficient=min(cm, 1.0), rho=model.rho, nu=nu,
                   bilge_keels=bk)
+        kw["hull_part"] = ikeda_hull(sections, kw["zg"])  # speed-independent: once for all speeds
 
     table = None
     if kw is not None:

@@ -33,8 +33,8 @@ from striptheory.sections.base import SectionContour
 from striptheory.sections.lewis import lewis_coefficients, sigma_limits
 
 __all__ = [
-    "BilgeKeels", "RollDamping", "bilge_keels_from_dict", "equivalent_linear", "ikeda_roll_damping",
-    "kato_friction_coefficient",
+    "BilgeKeels", "IkedaHull", "RollDamping", "bilge_keels_from_dict", "equivalent_linear",
+    "ikeda_hull", "ikeda_roll_damping", "kato_friction_coefficient",
 ]
 
 #: Sections with half-breadth or draught below this fraction of the largest are ignored (pointed ends).
@@ -303,6 +303,49 @@ def _geometry(sections, zg) -> list[_Section]:
     return out
 
 
+@dataclass(frozen=True)
+class IkedaHull:
+    """The speed-, frequency- and amplitude-independent part of :func:`ikeda_roll_damping`.
+
+    Attributes
+    ----------
+    zg : height of G above the waterline [m] it was computed for.
+    sections : the stations' form parameters, sorted by x; wet : per station, whether it counts
+        (not a pointed end); x : (n_s,) station positions [m].
+    area : wetted surface of both sides [m^2]; r_f : mean radius from G, ``(int r^3 dS / S)^(1/3)`` [m].
+    eddy_integral : ``integral C_R d^4 dx`` of the eddy component [m^5].
+    """
+
+    zg: float
+    sections: tuple
+    wet: tuple
+    x: np.ndarray
+    area: float
+    r_f: float
+    eddy_integral: float
+
+
+def ikeda_hull(sections: Sequence[tuple[float, SectionContour]], zg: float) -> IkedaHull:
+    """:class:`IkedaHull` of ``sections`` (as :func:`ikeda_roll_damping`) for G at ``zg`` [m above the
+    waterline]: the friction surface and radius, and the eddy integral (the sectional ``C_R d^4``)."""
+    zg = float(zg)
+    secs = _geometry(sections, zg)
+    x = np.array([s.x for s in secs])
+    x.setflags(write=False)
+    b_max = max(s.b for s in secs)
+    d_max = max(s.d for s in secs)
+    wet = tuple(s.b > _TINY * b_max and s.d > _TINY * d_max and s.sigma > 0 for s in secs)
+    # friction: wetted surface and mean radius from the contours (both sides)
+    area = float(np.trapezoid(2.0 * np.array([s.girth for s in secs]), x))
+    r3 = float(np.trapezoid(2.0 * np.array([s.r3 for s in secs]), x))
+    r_f = (r3 / area) ** (1.0 / 3.0)
+    # eddy: sectional C_R d^4 integrated along x
+    og = -zg
+    cr_d4 = np.array([_eddy_cr(s.b, s.d, s.sigma, og) * s.d**4 if ok else 0.0
+                      for s, ok in zip(secs, wet, strict=True)])
+    return IkedaHull(zg, tuple(secs), wet, x, area, r_f, float(np.trapezoid(cr_d4, x)))
+
+
 def _integrate_over(x, values, a, b):
     """Trapezoidal integral of samples ``values[..., i]`` at ``x[i]`` over [a, b] (linear in between)."""
     a, b = max(a, x[0]), min(b, x[-1])
@@ -336,6 +379,7 @@ def ikeda_roll_damping(
     rho: float = 1025.0,
     nu: float = 1.1883e-6,
     bilge_keels: BilgeKeels | None = None,
+    hull_part: IkedaHull | None = None,
 ) -> RollDamping:
     """Viscous roll damping of a ship by Ikeda's component method (wave component excluded).
 
@@ -353,6 +397,9 @@ def ikeda_roll_damping(
     rho, nu : water density [kg/m^3] and kinematic viscosity [m^2/s].
     bilge_keels : :class:`BilgeKeels` or None (no bilge keels: that component is zero). Keels are
         clipped to the stations' x range; keels entirely outside it raise InputError.
+    hull_part : :func:`ikeda_hull` of ``sections`` and ``zg``, if already computed (it depends on
+        neither speed, frequency nor amplitude: one serves the calls for several speeds); None
+        computes it here.
 
     Returns
     -------
@@ -395,22 +442,16 @@ def ikeda_roll_damping(
     w, phi = np.broadcast_arrays(w, phi)
     og = -zg
 
-    secs = _geometry(sections, zg)
-    x = np.array([s.x for s in secs])
-    b_max = max(s.b for s in secs)
-    d_max = max(s.d for s in secs)
-    wet = [s.b > _TINY * b_max and s.d > _TINY * d_max and s.sigma > 0 for s in secs]
-
-    # friction: wetted surface and mean radius from the contours (both sides)
-    area = float(np.trapezoid(2.0 * np.array([s.girth for s in secs]), x))
-    r3 = float(np.trapezoid(2.0 * np.array([s.r3 for s in secs]), x))
-    r_f = (r3 / area) ** (1.0 / 3.0)
+    if hull_part is None:
+        hull_part = ikeda_hull(sections, zg)
+    elif hull_part.zg != zg:
+        raise InputError(f"hull_part was prepared for zg = {hull_part.zg:g} m, not {zg:g} m")
+    secs, wet, x = hull_part.sections, hull_part.wet, hull_part.x
+    area, r_f = hull_part.area, hull_part.r_f
     friction = _friction(area, r_f, w, phi, u, lpp, rho, nu)
 
     # eddy: sectional C_R d^4 integrated along x
-    cr_d4 = np.array([_eddy_cr(s.b, s.d, s.sigma, og) * s.d**4 if ok else 0.0
-                      for s, ok in zip(secs, wet, strict=True)])
-    eddy0 = 4.0 / (3.0 * np.pi) * rho * w * phi * float(np.trapezoid(cr_d4, x))
+    eddy0 = 4.0 / (3.0 * np.pi) * rho * w * phi * hull_part.eddy_integral
     if u > 0.0:
         k2 = (0.04 * w * lpp / u) ** 2
         eddy = eddy0 * k2 / (1.0 + k2)

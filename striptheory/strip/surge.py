@@ -136,22 +136,34 @@ def froude_krylov_surge_many(model: StripModel, omega, wave_direction) -> np.nda
     only the port half is summed: the ``sin`` sums vanish and the ``cos`` sums double (equal to the
     full sums up to round-off).
     """
-    omega = np.atleast_1d(np.asarray(omega, dtype=float))
-    betas = np.atleast_1d(np.asarray(wave_direction, dtype=float))
-    k = omega**2 / model.g
+    return _fk_surge(_surge_panels(model), model, omega, wave_direction)
+
+
+def _surge_panels(model: StripModel) -> tuple:
+    """The model's arrays read by :func:`_fk_surge_kernel`, prepared once: x from mid-length, and
+    ``l n_z``, y, z of the panels (the port half only when the panels are mirror pairs), and that
+    flag."""
     lnz = model.panel_length * model.panel_normal[:, :, 1]
     py, pz = model.panel_y, model.panel_z
     half = _mirror_half(model)
     if half:  # port/starboard mirror panels: the sin sums cancel, the cos sums are twice the port ones
         lnz, py, pz = lnz[:, half:], py[:, half:], pz[:, half:]
     x = model.x - 0.5 * (model.x[0] + model.x[-1])
+    return (np.ascontiguousarray(x), np.ascontiguousarray(lnz, dtype=float),
+            np.ascontiguousarray(py, dtype=float), np.ascontiguousarray(pz, dtype=float), bool(half))
+
+
+def _fk_surge(panels: tuple, model: StripModel, omega, wave_direction) -> np.ndarray:
+    """:func:`froude_krylov_surge_many` with the panels of :func:`_surge_panels`."""
+    omega = np.atleast_1d(np.asarray(omega, dtype=float))
+    betas = np.atleast_1d(np.asarray(wave_direction, dtype=float))
+    k = omega**2 / model.g
+    x, lnz, py, pz, half = panels
     out = np.empty((omega.size, betas.size), dtype=complex)
     # b and pi - b have the same sin b (to round-off), hence the same station sums: each distinct once
     sin_u, which = np.unique(np.round(np.sin(betas), 14), return_inverse=True)
     _fk_surge_kernel(np.ascontiguousarray(k), sin_u, which.astype(np.int64).ravel(), np.cos(betas),
-                     np.ascontiguousarray(x),
-                     np.ascontiguousarray(lnz, dtype=float), np.ascontiguousarray(py, dtype=float),
-                     np.ascontiguousarray(pz, dtype=float), bool(half), model.rho * model.g, out)
+                     x, lnz, py, pz, half, model.rho * model.g, out)
     return out
 
 
@@ -241,10 +253,16 @@ def surge_exciting_force(model: StripModel, omega, wave_direction, surge_added_m
     ``(1 + A11 / (rho V)) F_FK,1`` as in :func:`striptheory.strip.assembly.strip_coefficients` at U = 0,
     the Froude-Krylov part from :func:`froude_krylov_surge_many` (only |X| is needed for the damping).
     """
+    return _surge_exciting(model, omega, wave_direction, surge_added_mass, _surge_panels(model))
+
+
+def _surge_exciting(model: StripModel, omega, wave_direction, surge_added_mass: float, panels: tuple
+                    ) -> np.ndarray:
+    """:func:`surge_exciting_force` with the panels of :func:`_surge_panels`."""
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
     volume = section_hydrostatics(model)["volume"]
     ratio = surge_added_mass / (model.rho * volume) if volume > 0 else 0.0
-    return (1.0 + ratio) * froude_krylov_surge_many(model, omega, wave_direction)
+    return (1.0 + ratio) * _fk_surge(panels, model, omega, wave_direction)
 
 
 def surge_wave_damping(model: StripModel, omega, surge_added_mass: float) -> np.ndarray:
@@ -267,6 +285,7 @@ def surge_wave_damping(model: StripModel, omega, surge_added_mass: float) -> np.
     k = omega**2 / model.g
     counts = np.array([n_headings(kk, length) for kk in k])
     b11 = np.empty(omega.size)
+    panels = _surge_panels(model)  # once for every heading count
     for n in np.unique(counts):
         sel = counts == n
         # the sections are symmetric about y = 0, so |X1(theta)| = |X1(-theta)|: the nodes of
@@ -274,7 +293,7 @@ def surge_wave_damping(model: StripModel, omega, surge_added_mass: float) -> np.
         half = uniform_headings(n)[: n // 2 + 1]
         weight = np.full(half.size, 2.0)
         weight[0] = weight[-1] = 1.0
-        force = surge_exciting_force(model, omega[sel], half, surge_added_mass)
+        force = _surge_exciting(model, omega[sel], half, surge_added_mass, panels)
         integral = (np.abs(force) ** 2 @ weight) * (2.0 * np.pi / n)
         b11[sel] = omega[sel] ** 3 / (4.0 * np.pi * model.rho * model.g**3) * integral
     return b11
