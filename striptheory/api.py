@@ -693,7 +693,8 @@ def compute_rao(hull, loading=None, omega=None, wave_direction=None, forward_spe
         coeffs = strip_coefficients(model, omega, betas, speeds, cond.reference_point, surge_added_mass=a11,
                                     surge_damping=surge_damping, speed_terms=speed_terms, omega_floor=floor,
                                     progress=bar.update if bar is not None else None,
-                                    water_depth=water_depth)
+                                    water_depth=water_depth,
+                                    surge_pair=_surge_pair(hull, model, a11, surge_damping))
     finally:
         if bar is not None:
             bar.close()
@@ -801,6 +802,40 @@ def _surge_zero_frequency(hull, cond, volume: float, rho: float, option: str) ->
     raise InputError(f"surge_zero_frequency must be one of {SURGE_ZERO_FREQUENCY}, got {option!r}")
 
 
+def _surge_pair(hull, model: StripModel, a11: float, option: str):
+    """:func:`striptheory.strip.surge.surge_radiation` of ``model``, once per hull and content of the
+    model's geometry (Hull._memoized, keyed on a hash of everything the pair reads from the model, with
+    A11(0) and the option): a repeated run on the same hull and condition (other loadings' radii of
+    gyration, headings, speeds or wave frequencies) does not redo the Haskind heading integrals. Its
+    arrays are made read-only, as the memo's other values."""
+    if option not in SURGE_DAMPING:  # surge_radiation's own error
+        return surge_radiation(model, a11, option)
+
+    def compute():
+        pair = surge_radiation(model, a11, option)
+        for v in (pair.nu, pair.damping, pair.added_mass):
+            v.setflags(write=False)
+        return pair
+    memo = getattr(hull, "_memoized", None)
+    if not callable(memo) or option == "none":
+        return compute()
+    return memo(("surge_pair", _model_digest(model), float(a11), option), compute)
+
+
+def _model_digest(model: StripModel) -> bytes:
+    """Content hash of what :func:`striptheory.strip.surge.surge_radiation` reads from the model
+    (stations, weights, section areas, panels, rho, g)."""
+    import hashlib
+
+    h = hashlib.blake2b(digest_size=20)
+    for a in (model.x, model.weights, model.area, model.panel_y, model.panel_z, model.panel_length,
+              model.panel_normal, np.array([model.rho, model.g])):
+        a = np.ascontiguousarray(a, dtype=float)
+        h.update(str(a.shape).encode())
+        h.update(a.tobytes())
+    return h.digest()
+
+
 def _warn_negative_surge_inf(a11_inf: float, a11_zero: float, hull, method: str = "lamb") -> None:
     """Warn when the causal surge pair gives A11(inf) < 0, which no real body has.
 
@@ -855,7 +890,7 @@ def radiation_dataset(hull, loading=None, omega=None, forward_speed: float = 0.0
     t = rigid_transform([ref[0], 0.0, 0.0], ref)
     moments = radiation_moments(model, ref[0], speed_terms)
     z, w = radiation_impedance(model, moments, grid, u)
-    surge = surge_radiation(model, a11, surge_damping)
+    surge = _surge_pair(hull, model, a11, surge_damping)
     z[:, 0, 0] += w**2 * surge.added_mass_at(w) + 1j * w * surge.damping_at(w)
     z = t.T @ z @ t
     a_inf = infinite_frequency_added_mass(moments)

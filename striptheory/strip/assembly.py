@@ -69,7 +69,7 @@ def strip_coefficients(model: StripModel, omega, wave_direction, forward_speed, 
                        speed_terms: str = "stf",
                        omega_floor: float | None = None,
                        progress: Callable[[int], None] | None = None,
-                       water_depth: float = np.inf) -> StripCoefficients:
+                       water_depth: float = np.inf, surge_pair=None) -> StripCoefficients:
     """A, B, Froude-Krylov and diffraction forces about ``reference_point`` for all (U, beta, omega).
 
     Parameters
@@ -91,6 +91,8 @@ def strip_coefficients(model: StripModel, omega, wave_direction, forward_speed, 
         Froude-Krylov pressure and the diffraction forcing, :mod:`striptheory.finite_depth`); the 2-D
         potentials are those of the model's section solver (finite depth if the model was built with
         ``water_depth``, :func:`striptheory.api.build_strip_model`).
+    surge_pair : :func:`striptheory.strip.surge.surge_radiation` of ``model``, ``surge_added_mass`` and
+        ``surge_damping`` if already computed (it depends on the hull's geometry only), else None.
     """
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
     betas = np.atleast_1d(np.asarray(wave_direction, dtype=float))
@@ -120,7 +122,7 @@ def strip_coefficients(model: StripModel, omega, wave_direction, forward_speed, 
     if surge_damping != "none" and not surge_added_mass > 0:
         raise InputError(f"surge_damping={surge_damping!r} needs the zero-frequency surge added mass "
                          f"A11(0) > 0 (it anchors the Kramers-Kronig pair), got {surge_added_mass!r}")
-    surge = surge_radiation(model, surge_added_mass, surge_damping)
+    surge = surge_pair if surge_pair is not None else surge_radiation(model, surge_added_mass, surge_damping)
     floor = model.omega[0] if omega_floor is None else float(omega_floor)
     for ib, b in enumerate(betas):
         for iu, u in enumerate(speeds):
