@@ -286,3 +286,25 @@ def test_bilge_keel_input_validation():
     with pytest.raises(InputError):
         BilgeKeels(breadth=0.1, x_start=2.0, x_end=1.0)
     assert BilgeKeels.centred(breadth=0.1, length=4.0, x_centre=10.0).length == pytest.approx(4.0)
+
+
+def test_hull_part_prepared_once_serves_every_speed():
+    """The speed-independent part (ikeda_hull) given to ikeda_roll_damping changes nothing: the same
+    components, bit for bit, as computing it inside each call; the friction area of the semicircular
+    cylinder is the exact pi R L; a part prepared for another G is refused."""
+    from striptheory.strip.roll_damping import ikeda_hull
+
+    radius, length = 2.0, 40.0
+    hull = semicircle_hull(radius, length)
+    part = ikeda_hull(hull, 0.0)
+    assert part.area == pytest.approx(np.pi * radius * length, rel=1e-4)
+    kw = dict(omega=np.array([0.3, 0.6, 1.2]), roll_amplitude=np.deg2rad(8.0), zg=0.0, lpp=length,
+              beam=2 * radius, draught=radius, block_coefficient=np.pi / 4, midship_coefficient=np.pi / 4,
+              rho=RHO, nu=NU)
+    for u in (0.0, 3.0):
+        inside = ikeda_roll_damping(hull, forward_speed=u, **kw)
+        given = ikeda_roll_damping(hull, forward_speed=u, hull_part=part, **kw)
+        for name in ("friction", "eddy", "lift", "bilge_keel", "total"):
+            assert np.array_equal(getattr(inside, name), getattr(given, name))
+    with pytest.raises(InputError, match="zg"):
+        ikeda_roll_damping(hull, forward_speed=0.0, hull_part=ikeda_hull(hull, -0.5), **kw)

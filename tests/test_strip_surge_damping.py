@@ -421,3 +421,27 @@ def test_haskind_surge_pair_needs_a_positive_zero_frequency_added_mass(s60):
     assert none.radiation_damping[0, 0, 0, 0, 0] == 0.0
     assert none.added_mass[0, 0, 0, 0, 0] == pytest.approx(a11)
     assert haskind.radiation_damping[0, 0, 0, 0, 0] > 0.0
+
+
+def test_surge_pair_memo_is_keyed_on_the_geometry_and_a11(s60):
+    """The surge pair kept in the Hull memo: the same object for the same model and A11(0); a new one,
+    equal to a fresh surge_radiation, for another A11(0) or another panel geometry (the key is the
+    content of what the pair reads, not the object); its arrays are read-only."""
+    import dataclasses
+
+    from striptheory.api import _surge_pair
+
+    hull, model, a11 = s60
+    first = _surge_pair(hull, model, a11, "haskind")
+    assert _surge_pair(hull, model, a11, "haskind") is first
+    assert not first.damping.flags.writeable
+    other = _surge_pair(hull, model, 0.8 * a11, "haskind")
+    assert other is not first
+    fresh = surge_radiation(model, 0.8 * a11)
+    assert other.added_mass_inf == fresh.added_mass_inf
+    assert np.array_equal(other.damping, fresh.damping)
+    deeper = dataclasses.replace(model, panel_z=model.panel_z * 1.05)
+    moved = _surge_pair(hull, deeper, a11, "haskind")
+    assert moved is not first
+    assert np.array_equal(moved.damping, surge_radiation(deeper, a11).damping)
+    assert not np.array_equal(moved.damping, first.damping)
