@@ -49,13 +49,16 @@ def heading_excitation(model: StripModel, omega, beta: float, x_ref: float, y_re
     w = np.ascontiguousarray(model.weights, dtype=float)
     x_rel = np.ascontiguousarray(model.x - x_ref, dtype=float)
     cos_t, sin_t = trig if trig is not None else trig_table(model, omega, beta, fold)
-    _heading_kernel(k, omega, math.sin(beta), math.cos(beta), x_rel, float(y_ref), cos_t, sin_t,
-                    np.ascontiguousarray(exp_kz), np.ascontiguousarray(g1),
-                    np.ascontiguousarray(g2), np.ascontiguousarray(model.panel_y, dtype=float),
-                    np.ascontiguousarray(model.panel_length, dtype=float),
-                    np.ascontiguousarray(model.panel_normal, dtype=float), w,
-                    np.ascontiguousarray(w * (model.x - x_ref)), float(model.rho), float(model.g), fold,
-                    fk, dphi)
+    args = (k, omega, math.sin(beta), math.cos(beta), x_rel, float(y_ref), cos_t, sin_t,
+            np.ascontiguousarray(exp_kz), np.ascontiguousarray(g1), np.ascontiguousarray(g2),
+            np.ascontiguousarray(model.panel_y, dtype=float),
+            np.ascontiguousarray(model.panel_length, dtype=float),
+            np.ascontiguousarray(model.panel_normal, dtype=float), w,
+            np.ascontiguousarray(w * (model.x - x_ref)), float(model.rho), float(model.g))
+    if fold:
+        _heading_kernel(*args, fold, fk, dphi)
+    else:
+        _heading_kernel_full(*args, fk, dphi)
     return fk, (dphi if fold else dphi[:, :, 0])
 
 
@@ -105,12 +108,72 @@ def _trig_kernel(k, sin_b, py, cos_t, sin_t):  # pragma: no cover - numba
 @njit(cache=True)
 def _heading_kernel(k, omega, sin_b, cos_b, x_rel, y_ref, cos_t, sin_t, exp_kz, g1, g2, py, plen, pnrm, w,
                     wx, rho, g, fold, fk, dphi):  # pragma: no cover - numba
-    """Fills ``fk`` (n, 6) and ``dphi`` ((n, n_s, 2, fold) folded, or (n, n_s, 1, n_p)); see
-    :func:`heading_excitation` and the numpy functions of :mod:`striptheory.strip.excitation`.
+    """Fills ``fk`` (n, 6) and ``dphi`` (n, n_s, 2, fold), panels folded; see :func:`heading_excitation`
+    and the numpy functions of :mod:`striptheory.strip.excitation`.
 
-    Folded (panel ``fold - 1 - j`` the mirror of ``fold + j``: y, n_y and the roll normal odd, the rest
-    even, exp(i k y sin b) conjugate) the sums over a mirror pair are written in real arithmetic on the
-    port panel: ``e (E + E*) = 2 e Re E`` and ``e (E - E*) = 2i e Im E``."""
+    Panel ``fold - 1 - j`` is the mirror of ``fold + j`` (y, n_y and the roll normal odd, the rest
+    even, exp(i k y sin b) conjugate): the sums over a mirror pair are written in real arithmetic on the
+    port panel: ``e (E + E*) = 2 e Re E`` and ``e (E - E*) = 2i e Im E``. (Unfolded panels:
+    :func:`_heading_kernel_full`, a separate entry point, so that the common symmetric case compiles
+    and loads only this one.)"""
+    n_w, n_s, n_p = exp_kz.shape
+    rg = rho * g
+    for n in range(n_w):
+        kn = k[n]
+        amp = kn * (-1j * g / omega[n])
+        f0 = 0.0j
+        f1 = 0.0j
+        f2 = 0.0j
+        f3 = 0.0j
+        f4 = 0.0j
+        f5 = 0.0j
+        for s in range(n_s):
+            pa = kn * (x_rel[s] * cos_b - y_ref * sin_b)
+            phase = complex(math.cos(pa), math.sin(pa))
+            ap = amp * phase
+            sway = 0.0
+            heave = 0.0
+            roll = 0.0
+            r1 = 0.0
+            rz = 0.0
+            ry = 0.0
+            for j in range(n_p - fold):
+                p = fold + j
+                c = cos_t[n, s, j]
+                sn = sin_t[n, s, j]
+                el = exp_kz[n, s, p] * plen[s, p]
+                n0 = pnrm[s, p, 0]
+                n1 = pnrm[s, p, 1]
+                sway += el * n0 * sn
+                heave += el * n1 * c
+                roll += el * pnrm[s, p, 2] * sn
+                lnz = plen[s, p] * n1
+                r1 += g1[n, s, p] * lnz * c
+                rz += g2[n, s, p] * lnz * c
+                ry += g1[n, s, p] * lnz * py[s, p] * sn
+                dphi[n, s, 0, j] = ap * (2j * (el * (n1 * sn + sin_b * n0 * c)))
+                dphi[n, s, 1, j] = ap * (2.0 * (el * (n1 * c - sin_b * n0 * sn)))
+            a_sway = 2j * sway
+            a_heave = complex(2.0 * heave, 0.0)
+            a_roll = 2j * roll
+            s1 = complex(2.0 * r1, 0.0)
+            sz = complex(2.0 * rz, 0.0)
+            sy = 2j * ry
+            f0, f1, f2, f3, f4, f5 = _add_station(f0, f1, f2, f3, f4, f5, phase, rg, kn, cos_b, w[s], wx[s],
+                                                  a_sway, a_heave, a_roll, s1, sz, sy)
+        fk[n, 0] = f0
+        fk[n, 1] = f1
+        fk[n, 2] = f2
+        fk[n, 3] = f3
+        fk[n, 4] = f4
+        fk[n, 5] = f5
+
+
+@njit(cache=True)
+def _heading_kernel_full(k, omega, sin_b, cos_b, x_rel, y_ref, cos_t, sin_t, exp_kz, g1, g2, py, plen,
+                         pnrm, w, wx, rho, g, fk, dphi):  # pragma: no cover - numba
+    """:func:`_heading_kernel` for panels that are not mirror pairs: complex sums over every panel,
+    ``dphi`` (n, n_s, 1, n_p)."""
     n_w, n_s, n_p = exp_kz.shape
     ey = np.empty(n_p, dtype=np.complex128)
     dp = np.empty(n_p, dtype=np.complex128)
@@ -128,72 +191,51 @@ def _heading_kernel(k, omega, sin_b, cos_b, x_rel, y_ref, cos_t, sin_t, exp_kz, 
             pa = kn * (x_rel[s] * cos_b - y_ref * sin_b)
             phase = complex(math.cos(pa), math.sin(pa))
             ap = amp * phase
-            if fold:
-                sway = 0.0
-                heave = 0.0
-                roll = 0.0
-                r1 = 0.0
-                rz = 0.0
-                ry = 0.0
-                for j in range(n_p - fold):
-                    p = fold + j
-                    c = cos_t[n, s, j]
-                    sn = sin_t[n, s, j]
-                    el = exp_kz[n, s, p] * plen[s, p]
-                    n0 = pnrm[s, p, 0]
-                    n1 = pnrm[s, p, 1]
-                    sway += el * n0 * sn
-                    heave += el * n1 * c
-                    roll += el * pnrm[s, p, 2] * sn
-                    lnz = plen[s, p] * n1
-                    r1 += g1[n, s, p] * lnz * c
-                    rz += g2[n, s, p] * lnz * c
-                    ry += g1[n, s, p] * lnz * py[s, p] * sn
-                    dphi[n, s, 0, j] = ap * (2j * (el * (n1 * sn + sin_b * n0 * c)))
-                    dphi[n, s, 1, j] = ap * (2.0 * (el * (n1 * c - sin_b * n0 * sn)))
-                a_sway = 2j * sway
-                a_heave = complex(2.0 * heave, 0.0)
-                a_roll = 2j * roll
-                s1 = complex(2.0 * r1, 0.0)
-                sz = complex(2.0 * rz, 0.0)
-                sy = 2j * ry
-            else:
-                for p in range(n_p):
-                    ey[p] = complex(cos_t[n, s, p], sin_t[n, s, p])
-                a_sway = 0.0j
-                a_heave = 0.0j
-                a_roll = 0.0j
-                s1 = 0.0j
-                sz = 0.0j
-                sy = 0.0j
-                for p in range(n_p):
-                    ep = exp_kz[n, s, p] * ey[p]
-                    el = ep * plen[s, p]
-                    a_sway += el * pnrm[s, p, 0]
-                    a_heave += el * pnrm[s, p, 1]
-                    a_roll += el * pnrm[s, p, 2]
-                    lnz = plen[s, p] * pnrm[s, p, 1]
-                    g1ey = g1[n, s, p] * ey[p]
-                    s1 += g1ey * lnz
-                    sz += (g2[n, s, p] * ey[p]) * lnz
-                    sy += g1ey * (lnz * py[s, p])
-                    dp[p] = ap * ep * ((pnrm[s, p, 1] + 1j * sin_b * pnrm[s, p, 0]) * plen[s, p])
-                for p in range(n_p):
-                    dphi[n, s, 0, p] = dp[p]
-            c = -rg * phase
-            fy, fz, fr = c * a_sway, c * a_heave, c * a_roll
-            f1 += fy * w[s]
-            f5 += fy * wx[s]
-            f2 += fz * w[s]
-            f4 -= fz * wx[s]
-            f3 += fr * w[s]
-            dpdx = rg * 1j * kn * cos_b * phase * w[s]
-            f0 -= dpdx * s1
-            f4 -= dpdx * sz
-            f5 += dpdx * sy
+            for p in range(n_p):
+                ey[p] = complex(cos_t[n, s, p], sin_t[n, s, p])
+            a_sway = 0.0j
+            a_heave = 0.0j
+            a_roll = 0.0j
+            s1 = 0.0j
+            sz = 0.0j
+            sy = 0.0j
+            for p in range(n_p):
+                ep = exp_kz[n, s, p] * ey[p]
+                el = ep * plen[s, p]
+                a_sway += el * pnrm[s, p, 0]
+                a_heave += el * pnrm[s, p, 1]
+                a_roll += el * pnrm[s, p, 2]
+                lnz = plen[s, p] * pnrm[s, p, 1]
+                g1ey = g1[n, s, p] * ey[p]
+                s1 += g1ey * lnz
+                sz += (g2[n, s, p] * ey[p]) * lnz
+                sy += g1ey * (lnz * py[s, p])
+                dp[p] = ap * ep * ((pnrm[s, p, 1] + 1j * sin_b * pnrm[s, p, 0]) * plen[s, p])
+            for p in range(n_p):
+                dphi[n, s, 0, p] = dp[p]
+            f0, f1, f2, f3, f4, f5 = _add_station(f0, f1, f2, f3, f4, f5, phase, rg, kn, cos_b, w[s], wx[s],
+                                                  a_sway, a_heave, a_roll, s1, sz, sy)
         fk[n, 0] = f0
         fk[n, 1] = f1
         fk[n, 2] = f2
         fk[n, 3] = f3
         fk[n, 4] = f4
         fk[n, 5] = f5
+
+
+@njit(cache=True)
+def _add_station(f0, f1, f2, f3, f4, f5, phase, rg, kn, cos_b, ws, wxs, a_sway, a_heave, a_roll, s1, sz,
+                 sy):  # pragma: no cover - numba
+    """One station's terms of the Froude-Krylov force (n, 6) of :func:`_heading_kernel`."""
+    c = -rg * phase
+    fy, fz, fr = c * a_sway, c * a_heave, c * a_roll
+    f1 += fy * ws
+    f5 += fy * wxs
+    f2 += fz * ws
+    f4 -= fz * wxs
+    f3 += fr * ws
+    dpdx = rg * 1j * kn * cos_b * phase * ws
+    f0 -= dpdx * s1
+    f4 -= dpdx * sz
+    f5 += dpdx * sy
+    return f0, f1, f2, f3, f4, f5

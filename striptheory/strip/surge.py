@@ -162,8 +162,9 @@ def _fk_surge(panels: tuple, model: StripModel, omega, wave_direction) -> np.nda
     out = np.empty((omega.size, betas.size), dtype=complex)
     # b and pi - b have the same sin b (to round-off), hence the same station sums: each distinct once
     sin_u, which = np.unique(np.round(np.sin(betas), 14), return_inverse=True)
-    _fk_surge_kernel(np.ascontiguousarray(k), sin_u, which.astype(np.int64).ravel(), np.cos(betas),
-                     x, lnz, py, pz, half, model.rho * model.g, out)
+    kernel = _fk_surge_kernel if half else _fk_surge_kernel_full
+    kernel(np.ascontiguousarray(k), sin_u, which.astype(np.int64).ravel(), np.cos(betas),
+           x, lnz, py, pz, model.rho * model.g, out)
     return out
 
 
@@ -190,55 +191,96 @@ def _filon_pair(phi, e):  # pragma: no cover - numba
 
 
 @njit(cache=True)
-def _fk_surge_kernel(k, sin_u, which, cos_b, x, lnz, py, pz, half, rho_g, out):  # pragma: no cover - numba
+def _fk_surge_kernel(k, sin_u, which, cos_b, x, lnz, py, pz, rho_g, out):  # pragma: no cover - numba
     """``out[f, m]`` = the Froude-Krylov surge force of :func:`froude_krylov_surge_many` at wave number
-    ``k[f]`` and heading m, of sin b ``sin_u[which[m]]`` and cos b ``cos_b[m]``: station sums
-    ``q_s = sum_p G1 lnz cos(k y sin b)`` (+ i sin; doubled cos sums on the port half if ``half``), once
+    ``k[f]`` and heading m, of sin b ``sin_u[which[m]]`` and cos b ``cos_b[m]``, for panels that are
+    mirror pairs (only the port ones given): station sums ``q_s = 2 sum_p G1 lnz cos(k y sin b)``, once
     per distinct sin b, ``G1 = expm1(k z) / k`` (series for |k z| < 1e-4, as
-    :func:`striptheory.strip.excitation.depth_factors`), then the Filon sum over x."""
+    :func:`striptheory.strip.excitation.depth_factors`), then the Filon sum over x. (Panels that are
+    not mirror pairs: :func:`_fk_surge_kernel_full`, a separate entry point, so that the common case
+    compiles and loads only this one.)"""
     n_s, n_p = lnz.shape
     g1 = np.empty((n_s, n_p))
     q = np.empty((sin_u.size, n_s), dtype=np.complex128)
     for f in range(k.size):
         kf = k[f]
-        ks = kf if kf > 0 else 1.0
-        for s in range(n_s):
-            for p in range(n_p):
-                z = pz[s, p]
-                kz = kf * z
-                if abs(kz) < 1e-4:
-                    g1[s, p] = (z + 0.5 * kf * z**2) * lnz[s, p]
-                else:
-                    g1[s, p] = (math.expm1(kz) / ks) * lnz[s, p]
-        for u in range(sin_u.size):
-            t = kf * sin_u[u]
-            for s in range(n_s):
-                if half:
-                    acc = 0.0
-                    for p in range(n_p):
-                        acc += math.cos(t * py[s, p]) * g1[s, p]
-                    q[u, s] = 2.0 * acc
-                else:
-                    ac = 0.0
-                    as_ = 0.0
-                    for p in range(n_p):
-                        arg = t * py[s, p]
-                        ac += math.cos(arg) * g1[s, p]
-                        as_ += math.sin(arg) * g1[s, p]
-                    q[u, s] = ac + 1j * as_
-        for m in range(cos_b.size):
-            u = which[m]
-            alpha = kf * cos_b[m]
-            tot = 0.0j
-            ex = np.exp(1j * alpha * x[0])  # exp(i alpha x_j), advanced by exp(i alpha h_j)
-            for j in range(n_s - 1):
-                h = x[j + 1] - x[j]
-                phi = alpha * h
-                e = complex(math.cos(phi), math.sin(phi))
-                i0, i1 = _filon_pair(phi, e)
-                tot += h * ex * ((i0 - i1) * q[u, j] + i1 * q[u, j + 1])
-                ex = ex * e
-            out[f, m] = -rho_g * 1j * alpha * tot
+        _g1_lnz(kf, lnz, pz, g1)
+        _station_sums_half(kf, sin_u, py, g1, q)
+        _filon_headings(kf, which, cos_b, x, q, rho_g, out[f])
+
+
+@njit(cache=True)
+def _fk_surge_kernel_full(k, sin_u, which, cos_b, x, lnz, py, pz, rho_g, out):  # pragma: no cover - numba
+    """:func:`_fk_surge_kernel` over every panel (sections not symmetric about y = 0): complex station
+    sums ``q_s = sum_p G1 lnz exp(i k y sin b)``."""
+    n_s, n_p = lnz.shape
+    g1 = np.empty((n_s, n_p))
+    q = np.empty((sin_u.size, n_s), dtype=np.complex128)
+    for f in range(k.size):
+        kf = k[f]
+        _g1_lnz(kf, lnz, pz, g1)
+        _station_sums_full(kf, sin_u, py, g1, q)
+        _filon_headings(kf, which, cos_b, x, q, rho_g, out[f])
+
+
+@njit(cache=True)
+def _g1_lnz(kf, lnz, pz, g1):  # pragma: no cover - numba
+    """``g1[s, p] = G1(z) l n_z`` on the panels at wave number ``kf``."""
+    ks = kf if kf > 0 else 1.0
+    for s in range(lnz.shape[0]):
+        for p in range(lnz.shape[1]):
+            z = pz[s, p]
+            kz = kf * z
+            if abs(kz) < 1e-4:
+                g1[s, p] = (z + 0.5 * kf * z**2) * lnz[s, p]
+            else:
+                g1[s, p] = (math.expm1(kz) / ks) * lnz[s, p]
+
+
+@njit(cache=True)
+def _filon_headings(kf, which, cos_b, x, q, rho_g, out):  # pragma: no cover - numba
+    """``out[m]``: the Filon sum over x of the station sums ``q[which[m]]`` for heading m."""
+    n_s = x.size
+    for m in range(cos_b.size):
+        u = which[m]
+        alpha = kf * cos_b[m]
+        tot = 0.0j
+        ex = np.exp(1j * alpha * x[0])  # exp(i alpha x_j), advanced by exp(i alpha h_j)
+        for j in range(n_s - 1):
+            h = x[j + 1] - x[j]
+            phi = alpha * h
+            e = complex(math.cos(phi), math.sin(phi))
+            i0, i1 = _filon_pair(phi, e)
+            tot += h * ex * ((i0 - i1) * q[u, j] + i1 * q[u, j + 1])
+            ex = ex * e
+        out[m] = -rho_g * 1j * alpha * tot
+
+
+@njit(cache=True)
+def _station_sums_half(kf, sin_u, py, g1, q):  # pragma: no cover - numba
+    """``q[u, s] = 2 sum_p cos(k sin_u[u] y_p) g1[s, p]`` over the port panels of mirror pairs."""
+    for u in range(sin_u.size):
+        t = kf * sin_u[u]
+        for s in range(g1.shape[0]):
+            acc = 0.0
+            for p in range(g1.shape[1]):
+                acc += math.cos(t * py[s, p]) * g1[s, p]
+            q[u, s] = 2.0 * acc
+
+
+@njit(cache=True)
+def _station_sums_full(kf, sin_u, py, g1, q):  # pragma: no cover - numba
+    """``q[u, s] = sum_p exp(i k sin_u[u] y_p) g1[s, p]`` over every panel."""
+    for u in range(sin_u.size):
+        t = kf * sin_u[u]
+        for s in range(g1.shape[0]):
+            ac = 0.0
+            as_ = 0.0
+            for p in range(g1.shape[1]):
+                arg = t * py[s, p]
+                ac += math.cos(arg) * g1[s, p]
+                as_ += math.sin(arg) * g1[s, p]
+            q[u, s] = ac + 1j * as_
 
 
 def froude_krylov_surge(model: StripModel, omega: float, wave_direction) -> np.ndarray:
