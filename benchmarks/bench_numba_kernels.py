@@ -110,7 +110,8 @@ def first_compilation(top: int = 15) -> None:
     strip = {k: v for k, v in stats.items() if k.startswith("striptheory.strip.")}
     print(f"  strip kernels (striptheory.strip.*, the non-Frank ones of a rao): {len(strip)} functions, "
           f"{sum(e for e, _ in strip.values()):.2f} s CPU: "
-          + ", ".join(f"{k.split('.')[-1]} {e:.2f}" for k, (e, _) in sorted(strip.items(), key=lambda kv: -kv[1][0])))
+          + ", ".join(f"{k.split('.')[-1]} {e:.2f}"
+                      for k, (e, _) in sorted(strip.items(), key=lambda kv: -kv[1][0])))
 
 
 if __name__ == "__main__":
