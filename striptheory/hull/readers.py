@@ -45,7 +45,10 @@ def _rows(path: Path):
         s = line.strip()
         if not s or s.startswith("#"):
             continue
-        fields = next(csv.reader([s]))
+        if '"' in s or "\0" in s:
+            fields = next(csv.reader([s]))
+        else:  # no quoting: the csv module's split of one line is the split at the commas
+            fields = s.split(",")
         yield lineno, [f.strip() for f in fields]
 
 
@@ -97,8 +100,14 @@ def read_sections_csv(path: str | os.PathLike) -> list[StationContour]:
         if len(fields) != 4:
             raise InputError(f"{path}:{lineno}: expected 4 columns (station,x_m,y_m,z_m), got {len(fields)}")
         label = fields[0]
-        x, y, z = (_number(f, path, lineno, c)
-                   for f, c in zip(fields[1:], ("x_m", "y_m", "z_m"), strict=True))
+        try:
+            x, y, z = float(fields[1]), float(fields[2]), float(fields[3])
+            ok = math.isfinite(x) and math.isfinite(y) and math.isfinite(z)
+        except ValueError:
+            ok = False
+        if not ok:  # the first bad column named, by the checking parser
+            x, y, z = (_number(f, path, lineno, c)
+                       for f, c in zip(fields[1:], ("x_m", "y_m", "z_m"), strict=True))
         if label != last:
             if label in data:
                 raise InputError(f"{path}:{lineno}: station {label} appears again after other stations "
