@@ -445,3 +445,22 @@ def test_surge_pair_memo_is_keyed_on_the_geometry_and_a11(s60):
     assert moved is not first
     assert np.array_equal(moved.damping, surge_radiation(deeper, a11).damping)
     assert not np.array_equal(moved.damping, first.damping)
+
+
+def test_surge_kernel_without_mirror_panels_equals_the_folded_one(s60):
+    """The compiled surge Froude-Krylov sums over every panel (the entry point for sections that are not
+    symmetric about y = 0: complex station sums) equal the folded ones of the symmetric model (cos sums
+    doubled on the port half) to round-off, for headings with and without a shared sin b."""
+    from striptheory.strip import surge
+
+    _, model, _ = s60
+    omega = np.array([0.4, 1.1, 2.5])
+    betas = np.radians([0.0, 30.0, 90.0, 150.0, 200.0])
+    folded_panels = surge._surge_panels(model)
+    assert folded_panels[-1]  # the Series 60 panels are mirror pairs: the folded kernel is the default
+    x = folded_panels[0]
+    lnz = np.ascontiguousarray(model.panel_length * model.panel_normal[:, :, 1])
+    full_panels = (x, lnz, np.ascontiguousarray(model.panel_y), np.ascontiguousarray(model.panel_z), False)
+    folded = surge._fk_surge(folded_panels, model, omega, betas)
+    full = surge._fk_surge(full_panels, model, omega, betas)
+    assert np.max(np.abs(full - folded)) <= 1e-12 * np.max(np.abs(folded))

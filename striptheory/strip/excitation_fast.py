@@ -65,44 +65,25 @@ def heading_excitation(model: StripModel, omega, beta: float, x_ref: float, y_re
 def mirror_potentials(potential: np.ndarray, h: int) -> bool:
     """True if ``potential[..., m, h + p] == s_m potential[..., m, h - 1 - p]`` exactly for every
     frequency, station, mode and port panel p (``s_m``: -1, 1, -1 for sway, heave, roll), i.e. the
-    potentials have the parities :func:`striptheory.strip.excitation.mirror_parity` checks (compiled,
-    stops at the first mismatch, no temporaries)."""
-    pot = np.ascontiguousarray(potential, dtype=np.complex128)
-    return bool(_mirror_kernel(pot.reshape((-1,) + pot.shape[-2:]), int(h)))
+    potentials have the parities :func:`striptheory.strip.excitation.mirror_parity` checks.
 
-
-@njit(cache=True)
-def _mirror_kernel(pot, h):  # pragma: no cover - numba
-    for i in range(pot.shape[0]):
-        for m in range(3):
-            sign = 1.0 if m == 1 else -1.0
-            for p in range(pot.shape[2] - h):
-                if pot[i, m, h + p] != sign * pot[i, m, h - 1 - p]:
-                    return False
-    return True
+    In numpy (a few ms; a compiled loop that stops at the first mismatch is not worth its compilation
+    and cache loading in every run)."""
+    pot = np.asarray(potential, dtype=np.complex128)
+    h = int(h)
+    sign = np.array([-1.0, 1.0, -1.0])[:, None]
+    return bool(np.array_equal(pot[..., h:], sign * pot[..., h - 1::-1][..., :pot.shape[-1] - h]))
 
 
 def trig_table(model: StripModel, omega, beta: float, fold: int = 0) -> tuple[np.ndarray, np.ndarray]:
     """``cos(k y sin b)`` and ``sin(k y sin b)`` (n, n_s, n_p - fold) on the panels from ``fold`` on (the
-    port panels of mirror-image sections, :func:`heading_excitation`), k = omega^2 / g."""
+    port panels of mirror-image sections, :func:`heading_excitation`), k = omega^2 / g (numpy's
+    vectorised cos and sin)."""
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
     k = omega**2 / model.g
     py = np.ascontiguousarray(model.panel_y[:, int(fold):], dtype=float)
-    cos_t = np.empty((k.size,) + py.shape)
-    sin_t = np.empty_like(cos_t)
-    _trig_kernel(k, math.sin(beta), py, cos_t, sin_t)
-    return cos_t, sin_t
-
-
-@njit(cache=True)
-def _trig_kernel(k, sin_b, py, cos_t, sin_t):  # pragma: no cover - numba
-    for n in range(k.size):
-        t = k[n] * sin_b
-        for s in range(py.shape[0]):
-            for p in range(py.shape[1]):
-                arg = t * py[s, p]
-                cos_t[n, s, p] = math.cos(arg)
-                sin_t[n, s, p] = math.sin(arg)
+    arg = (k * math.sin(beta))[:, None, None] * py[None]
+    return np.cos(arg), np.sin(arg)
 
 
 @njit(cache=True)
@@ -114,8 +95,8 @@ def _heading_kernel(k, omega, sin_b, cos_b, x_rel, y_ref, cos_t, sin_t, exp_kz, 
     Panel ``fold - 1 - j`` is the mirror of ``fold + j`` (y, n_y and the roll normal odd, the rest
     even, exp(i k y sin b) conjugate): the sums over a mirror pair are written in real arithmetic on the
     port panel: ``e (E + E*) = 2 e Re E`` and ``e (E - E*) = 2i e Im E``. (Unfolded panels:
-    :func:`_heading_kernel_full`, a separate entry point, so that the common symmetric case compiles
-    and loads only this one.)"""
+    :func:`_heading_kernel_full`, a separate entry point with its own copy of the loops, so that the
+    common symmetric case compiles and loads only this one.)"""
     n_w, n_s, n_p = exp_kz.shape
     rg = rho * g
     for n in range(n_w):
@@ -159,8 +140,17 @@ def _heading_kernel(k, omega, sin_b, cos_b, x_rel, y_ref, cos_t, sin_t, exp_kz, 
             s1 = complex(2.0 * r1, 0.0)
             sz = complex(2.0 * rz, 0.0)
             sy = 2j * ry
-            f0, f1, f2, f3, f4, f5 = _add_station(f0, f1, f2, f3, f4, f5, phase, rg, kn, cos_b, w[s], wx[s],
-                                                  a_sway, a_heave, a_roll, s1, sz, sy)
+            c = -rg * phase
+            fy, fz, fr = c * a_sway, c * a_heave, c * a_roll
+            f1 += fy * w[s]
+            f5 += fy * wx[s]
+            f2 += fz * w[s]
+            f4 -= fz * wx[s]
+            f3 += fr * w[s]
+            dpdx = rg * 1j * kn * cos_b * phase * w[s]
+            f0 -= dpdx * s1
+            f4 -= dpdx * sz
+            f5 += dpdx * sy
         fk[n, 0] = f0
         fk[n, 1] = f1
         fk[n, 2] = f2
@@ -213,29 +203,20 @@ def _heading_kernel_full(k, omega, sin_b, cos_b, x_rel, y_ref, cos_t, sin_t, exp
                 dp[p] = ap * ep * ((pnrm[s, p, 1] + 1j * sin_b * pnrm[s, p, 0]) * plen[s, p])
             for p in range(n_p):
                 dphi[n, s, 0, p] = dp[p]
-            f0, f1, f2, f3, f4, f5 = _add_station(f0, f1, f2, f3, f4, f5, phase, rg, kn, cos_b, w[s], wx[s],
-                                                  a_sway, a_heave, a_roll, s1, sz, sy)
+            c = -rg * phase
+            fy, fz, fr = c * a_sway, c * a_heave, c * a_roll
+            f1 += fy * w[s]
+            f5 += fy * wx[s]
+            f2 += fz * w[s]
+            f4 -= fz * wx[s]
+            f3 += fr * w[s]
+            dpdx = rg * 1j * kn * cos_b * phase * w[s]
+            f0 -= dpdx * s1
+            f4 -= dpdx * sz
+            f5 += dpdx * sy
         fk[n, 0] = f0
         fk[n, 1] = f1
         fk[n, 2] = f2
         fk[n, 3] = f3
         fk[n, 4] = f4
         fk[n, 5] = f5
-
-
-@njit(cache=True)
-def _add_station(f0, f1, f2, f3, f4, f5, phase, rg, kn, cos_b, ws, wxs, a_sway, a_heave, a_roll, s1, sz,
-                 sy):  # pragma: no cover - numba
-    """One station's terms of the Froude-Krylov force (n, 6) of :func:`_heading_kernel`."""
-    c = -rg * phase
-    fy, fz, fr = c * a_sway, c * a_heave, c * a_roll
-    f1 += fy * ws
-    f5 += fy * wxs
-    f2 += fz * ws
-    f4 -= fz * wxs
-    f3 += fr * ws
-    dpdx = rg * 1j * kn * cos_b * phase * ws
-    f0 -= dpdx * s1
-    f4 -= dpdx * sz
-    f5 += dpdx * sy
-    return f0, f1, f2, f3, f4, f5

@@ -196,17 +196,46 @@ def _fk_surge_kernel(k, sin_u, which, cos_b, x, lnz, py, pz, rho_g, out):  # pra
     ``k[f]`` and heading m, of sin b ``sin_u[which[m]]`` and cos b ``cos_b[m]``, for panels that are
     mirror pairs (only the port ones given): station sums ``q_s = 2 sum_p G1 lnz cos(k y sin b)``, once
     per distinct sin b, ``G1 = expm1(k z) / k`` (series for |k z| < 1e-4, as
-    :func:`striptheory.strip.excitation.depth_factors`), then the Filon sum over x. (Panels that are
-    not mirror pairs: :func:`_fk_surge_kernel_full`, a separate entry point, so that the common case
-    compiles and loads only this one.)"""
+    :func:`striptheory.strip.excitation.depth_factors`), then the Filon sum over x.
+
+    Panels that are not mirror pairs: :func:`_fk_surge_kernel_full`, the same loops with complex
+    station sums. Two entry points with the loops written out in each (not one with a branch, nor
+    shared small callees, which compile slower): the common symmetric case compiles and loads only
+    this one."""
     n_s, n_p = lnz.shape
     g1 = np.empty((n_s, n_p))
     q = np.empty((sin_u.size, n_s), dtype=np.complex128)
     for f in range(k.size):
         kf = k[f]
-        _g1_lnz(kf, lnz, pz, g1)
-        _station_sums_half(kf, sin_u, py, g1, q)
-        _filon_headings(kf, which, cos_b, x, q, rho_g, out[f])
+        ks = kf if kf > 0 else 1.0
+        for s in range(n_s):
+            for p in range(n_p):
+                z = pz[s, p]
+                kz = kf * z
+                if abs(kz) < 1e-4:
+                    g1[s, p] = (z + 0.5 * kf * z**2) * lnz[s, p]
+                else:
+                    g1[s, p] = (math.expm1(kz) / ks) * lnz[s, p]
+        for u in range(sin_u.size):
+            t = kf * sin_u[u]
+            for s in range(n_s):
+                acc = 0.0
+                for p in range(n_p):
+                    acc += math.cos(t * py[s, p]) * g1[s, p]
+                q[u, s] = 2.0 * acc
+        for m in range(cos_b.size):
+            u = which[m]
+            alpha = kf * cos_b[m]
+            tot = 0.0j
+            ex = np.exp(1j * alpha * x[0])  # exp(i alpha x_j), advanced by exp(i alpha h_j)
+            for j in range(n_s - 1):
+                h = x[j + 1] - x[j]
+                phi = alpha * h
+                e = complex(math.cos(phi), math.sin(phi))
+                i0, i1 = _filon_pair(phi, e)
+                tot += h * ex * ((i0 - i1) * q[u, j] + i1 * q[u, j + 1])
+                ex = ex * e
+            out[f, m] = -rho_g * 1j * alpha * tot
 
 
 @njit(cache=True)
@@ -218,69 +247,38 @@ def _fk_surge_kernel_full(k, sin_u, which, cos_b, x, lnz, py, pz, rho_g, out):  
     q = np.empty((sin_u.size, n_s), dtype=np.complex128)
     for f in range(k.size):
         kf = k[f]
-        _g1_lnz(kf, lnz, pz, g1)
-        _station_sums_full(kf, sin_u, py, g1, q)
-        _filon_headings(kf, which, cos_b, x, q, rho_g, out[f])
-
-
-@njit(cache=True)
-def _g1_lnz(kf, lnz, pz, g1):  # pragma: no cover - numba
-    """``g1[s, p] = G1(z) l n_z`` on the panels at wave number ``kf``."""
-    ks = kf if kf > 0 else 1.0
-    for s in range(lnz.shape[0]):
-        for p in range(lnz.shape[1]):
-            z = pz[s, p]
-            kz = kf * z
-            if abs(kz) < 1e-4:
-                g1[s, p] = (z + 0.5 * kf * z**2) * lnz[s, p]
-            else:
-                g1[s, p] = (math.expm1(kz) / ks) * lnz[s, p]
-
-
-@njit(cache=True)
-def _filon_headings(kf, which, cos_b, x, q, rho_g, out):  # pragma: no cover - numba
-    """``out[m]``: the Filon sum over x of the station sums ``q[which[m]]`` for heading m."""
-    n_s = x.size
-    for m in range(cos_b.size):
-        u = which[m]
-        alpha = kf * cos_b[m]
-        tot = 0.0j
-        ex = np.exp(1j * alpha * x[0])  # exp(i alpha x_j), advanced by exp(i alpha h_j)
-        for j in range(n_s - 1):
-            h = x[j + 1] - x[j]
-            phi = alpha * h
-            e = complex(math.cos(phi), math.sin(phi))
-            i0, i1 = _filon_pair(phi, e)
-            tot += h * ex * ((i0 - i1) * q[u, j] + i1 * q[u, j + 1])
-            ex = ex * e
-        out[m] = -rho_g * 1j * alpha * tot
-
-
-@njit(cache=True)
-def _station_sums_half(kf, sin_u, py, g1, q):  # pragma: no cover - numba
-    """``q[u, s] = 2 sum_p cos(k sin_u[u] y_p) g1[s, p]`` over the port panels of mirror pairs."""
-    for u in range(sin_u.size):
-        t = kf * sin_u[u]
-        for s in range(g1.shape[0]):
-            acc = 0.0
-            for p in range(g1.shape[1]):
-                acc += math.cos(t * py[s, p]) * g1[s, p]
-            q[u, s] = 2.0 * acc
-
-
-@njit(cache=True)
-def _station_sums_full(kf, sin_u, py, g1, q):  # pragma: no cover - numba
-    """``q[u, s] = sum_p exp(i k sin_u[u] y_p) g1[s, p]`` over every panel."""
-    for u in range(sin_u.size):
-        t = kf * sin_u[u]
-        for s in range(g1.shape[0]):
-            ac = 0.0
-            as_ = 0.0
-            for p in range(g1.shape[1]):
-                arg = t * py[s, p]
-                ac += math.cos(arg) * g1[s, p]
-                as_ += math.sin(arg) * g1[s, p]
-            q[u, s] = ac + 1j * as_
+        ks = kf if kf > 0 else 1.0
+        for s in range(n_s):
+            for p in range(n_p):
+                z = pz[s, p]
+                kz = kf * z
+                if abs(kz) < 1e-4:
+                    g1[s, p] = (z + 0.5 * kf * z**2) * lnz[s, p]
+                else:
+                    g1[s, p] = (math.expm1(kz) / ks) * lnz[s, p]
+        for u in range(sin_u.size):
+            t = kf * sin_u[u]
+            for s in range(n_s):
+                ac = 0.0
+                as_ = 0.0
+                for p in range(n_p):
+                    arg = t * py[s, p]
+                    ac += math.cos(arg) * g1[s, p]
+                    as_ += math.sin(arg) * g1[s, p]
+                q[u, s] = ac + 1j * as_
+        for m in range(cos_b.size):
+            u = which[m]
+            alpha = kf * cos_b[m]
+            tot = 0.0j
+            ex = np.exp(1j * alpha * x[0])  # exp(i alpha x_j), advanced by exp(i alpha h_j)
+            for j in range(n_s - 1):
+                h = x[j + 1] - x[j]
+                phi = alpha * h
+                e = complex(math.cos(phi), math.sin(phi))
+                i0, i1 = _filon_pair(phi, e)
+                tot += h * ex * ((i0 - i1) * q[u, j] + i1 * q[u, j + 1])
+                ex = ex * e
+            out[f, m] = -rho_g * 1j * alpha * tot
 
 
 def froude_krylov_surge(model: StripModel, omega: float, wave_direction) -> np.ndarray:
