@@ -61,7 +61,39 @@ def main() -> None:
     import bench_strip
 
     bench_strip.cli_warm()
+    cli_variants(bench_strip.PDSTRIP_CLI)
     import_breakdown(bench_strip.PDSTRIP_CLI)
+
+
+_HIDE_DASK = """
+import runpy, sys
+sys.modules["dask"] = None  # as if not installed: importlib.util.find_spec -> None, import -> ImportError
+sys.argv = ["striptheory", *sys.argv[1:]]
+runpy.run_module("striptheory", run_name="__main__", alter_sys=True)
+"""
+
+
+def cli_variants(argv: list[str], repeat: int = 3) -> None:
+    """CPU of the warm ``rao`` process as installed and with dask hidden (xarray imports dask and
+    dask.array whenever it is installed; a core install, without the test/sweep extras, has no dask).
+    Interleaved, best of ``repeat``. (Bytecode: where ``PYTHONDONTWRITEBYTECODE`` is set and the package
+    has no ``__pycache__``, every process also compiles the package's sources, 0.1-0.2 s; compare
+    ``python -X importtime`` self times, docs/startup.md.)"""
+    import tempfile
+
+    variants = {"as installed": False, "dask hidden": True}
+    best: dict[str, float] = {}
+    with tempfile.TemporaryDirectory() as out:
+        for i in range(repeat + 1):  # the first round warms the caches and is dropped
+            for name, hide in variants.items():
+                cmd = [sys.executable, "-c", _HIDE_DASK] if hide else [sys.executable, "-m", "striptheory"]
+                c0 = _children_cpu()
+                subprocess.run([*cmd, *argv, "--quiet", "-o", f"{out}/r.nc"], check=True,
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                if i:
+                    best[name] = min(best.get(name, float("inf")), _children_cpu() - c0)
+    print(f"rao process (quiet), CPU best of {repeat}: "
+          + ", ".join(f"{k} {v:.3f} s" for k, v in best.items()))
 
 
 def import_breakdown(argv: list[str]) -> None:
