@@ -76,10 +76,12 @@ runpy.run_module("striptheory", run_name="__main__", alter_sys=True)
 def cli_variants(argv: list[str], repeat: int = 3) -> None:
     """CPU of the warm ``rao`` process as installed and with dask hidden (xarray imports dask and
     dask.array whenever it is installed; a core install, without the test/sweep extras, has no dask).
-    Interleaved, best of ``repeat``. (Bytecode: where ``PYTHONDONTWRITEBYTECODE`` is set and the package
-    has no ``__pycache__``, every process also compiles the package's sources, 0.1-0.2 s; compare
-    ``python -X importtime`` self times, docs/startup.md.)"""
+    Interleaved, best of ``repeat``, with the bytecode written (:func:`bench_strip.installed_env`)."""
+    import os
     import tempfile
+
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import bench_strip
 
     variants = {"as installed": False, "dask hidden": True}
     best: dict[str, float] = {}
@@ -89,7 +91,8 @@ def cli_variants(argv: list[str], repeat: int = 3) -> None:
                 cmd = [sys.executable, "-c", _HIDE_DASK] if hide else [sys.executable, "-m", "striptheory"]
                 c0 = _children_cpu()
                 subprocess.run([*cmd, *argv, "--quiet", "-o", f"{out}/r.nc"], check=True,
-                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                               env=bench_strip.installed_env())
                 if i:
                     best[name] = min(best.get(name, float("inf")), _children_cpu() - c0)
     print(f"rao process (quiet), CPU best of {repeat}: "

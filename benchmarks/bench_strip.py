@@ -145,9 +145,17 @@ def cli_run(env: dict | None = None, cwd: str | None = None) -> tuple[float, flo
         return time.perf_counter() - t0, _children_cpu() - c0
 
 
+def installed_env() -> dict:
+    """The environment without ``PYTHONDONTWRITEBYTECODE``: the package's bytecode is written on the
+    first run and read later, as for an installed package (with the variable set and no
+    ``__pycache__``, every process compiles the package's sources, 0.1-0.2 s; docs/startup.md)."""
+    return {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+
+
 def cli_warm() -> None:
-    cli_run()  # fills the OS file cache and, if needed, the numba cache
-    runs = [cli_run() for _ in range(3)]
+    env = installed_env()
+    cli_run(env)  # fills the OS file cache, the bytecode and, if needed, the numba cache
+    runs = [cli_run(env) for _ in range(3)]
     print(f"PDStrip-sized as a CLI process (numba cache warm): {min(r[1] for r in runs):6.3f} s CPU "
           f"({min(r[0] for r in runs):.3f} s wall; best of 3; target 1.5 s)")
 
