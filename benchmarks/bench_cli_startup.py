@@ -61,7 +61,42 @@ def main() -> None:
     import bench_strip
 
     bench_strip.cli_warm()
+    cli_variants(bench_strip.PDSTRIP_CLI)
     import_breakdown(bench_strip.PDSTRIP_CLI)
+
+
+_HIDE_DASK = """
+import runpy, sys
+sys.modules["dask"] = None  # as if not installed: importlib.util.find_spec -> None, import -> ImportError
+sys.argv = ["striptheory", *sys.argv[1:]]
+runpy.run_module("striptheory", run_name="__main__", alter_sys=True)
+"""
+
+
+def cli_variants(argv: list[str], repeat: int = 3) -> None:
+    """CPU of the warm ``rao`` process as installed and with dask hidden (xarray imports dask and
+    dask.array whenever it is installed; a core install, without the test/sweep extras, has no dask).
+    Interleaved, best of ``repeat``, with the bytecode written (:func:`bench_strip.installed_env`)."""
+    import os
+    import tempfile
+
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import bench_strip
+
+    variants = {"as installed": False, "dask hidden": True}
+    best: dict[str, float] = {}
+    with tempfile.TemporaryDirectory() as out:
+        for i in range(repeat + 1):  # the first round warms the caches and is dropped
+            for name, hide in variants.items():
+                cmd = [sys.executable, "-c", _HIDE_DASK] if hide else [sys.executable, "-m", "striptheory"]
+                c0 = _children_cpu()
+                subprocess.run([*cmd, *argv, "--quiet", "-o", f"{out}/r.nc"], check=True,
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                               env=bench_strip.installed_env())
+                if i:
+                    best[name] = min(best.get(name, float("inf")), _children_cpu() - c0)
+    print(f"rao process (quiet), CPU best of {repeat}: "
+          + ", ".join(f"{k} {v:.3f} s" for k, v in best.items()))
 
 
 def import_breakdown(argv: list[str]) -> None:

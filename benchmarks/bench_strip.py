@@ -107,6 +107,24 @@ def pdstrip_sized() -> None:
     wall, cpu = min(r[0] for r in runs), min(r[1] for r in runs)
     print(f"PDStrip-sized: Series 60, 41 stations, 40 x 5 x 3: compute_rao warm {cpu:6.3f} s CPU "
           f"({wall:.3f} s wall; best of 3; target 0.25 s)")
+    frank = default_section_solver("frank")
+    spent = [0.0]
+
+    def timed_solver(contours, w, rho, g):
+        c0 = time.process_time()
+        out = frank(contours, w, rho, g)
+        spent[0] += time.process_time() - c0
+        return out
+
+    split = []
+    for _ in range(3):  # the package's solver, timed (n_section_solves as for it: a given one turns it off)
+        spent[0] = 0.0
+        cpu_all = _timed_cpu(lambda: compute_rao(hull, None, section_solver=timed_solver,
+                                                 n_section_solves=N_SECTION_SOLVES, **kwargs))[1]
+        split.append((cpu_all - spent[0], spent[0]))
+    rest, two_d = min(split)
+    print(f"  of which 2-D solve {two_d:6.3f} s CPU, the rest (strip + equations of motion + dataset) "
+          f"{rest:6.3f} s CPU (best of 3)")
     fresh = min(_timed_cpu(lambda: compute_rao(_fresh_hull("hulls/series60_cb060"), None, **kwargs))[1]
                 for _ in range(3))
     print(f"  on a freshly loaded hull (no memoized hydrostatics, equilibrium, double body): "
@@ -127,9 +145,17 @@ def cli_run(env: dict | None = None, cwd: str | None = None) -> tuple[float, flo
         return time.perf_counter() - t0, _children_cpu() - c0
 
 
+def installed_env() -> dict:
+    """The environment without ``PYTHONDONTWRITEBYTECODE``: the package's bytecode is written on the
+    first run and read later, as for an installed package (with the variable set and no
+    ``__pycache__``, every process compiles the package's sources, 0.1-0.2 s; docs/startup.md)."""
+    return {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+
+
 def cli_warm() -> None:
-    cli_run()  # fills the OS file cache and, if needed, the numba cache
-    runs = [cli_run() for _ in range(3)]
+    env = installed_env()
+    cli_run(env)  # fills the OS file cache, the bytecode and, if needed, the numba cache
+    runs = [cli_run(env) for _ in range(3)]
     print(f"PDStrip-sized as a CLI process (numba cache warm): {min(r[1] for r in runs):6.3f} s CPU "
           f"({min(r[0] for r in runs):.3f} s wall; best of 3; target 1.5 s)")
 

@@ -49,39 +49,37 @@ def heading_excitation(model: StripModel, omega, beta: float, x_ref: float, y_re
     w = np.ascontiguousarray(model.weights, dtype=float)
     x_rel = np.ascontiguousarray(model.x - x_ref, dtype=float)
     cos_t, sin_t = trig if trig is not None else trig_table(model, omega, beta, fold)
-    _heading_kernel(k, omega, math.sin(beta), math.cos(beta), x_rel, float(y_ref), cos_t, sin_t,
-                    np.ascontiguousarray(exp_kz), np.ascontiguousarray(g1),
-                    np.ascontiguousarray(g2), np.ascontiguousarray(model.panel_y, dtype=float),
-                    np.ascontiguousarray(model.panel_length, dtype=float),
-                    np.ascontiguousarray(model.panel_normal, dtype=float), w,
-                    np.ascontiguousarray(w * (model.x - x_ref)), float(model.rho), float(model.g), fold,
-                    fk, dphi)
+    args = (k, omega, math.sin(beta), math.cos(beta), x_rel, float(y_ref), cos_t, sin_t,
+            np.ascontiguousarray(exp_kz), np.ascontiguousarray(g1), np.ascontiguousarray(g2),
+            np.ascontiguousarray(model.panel_y, dtype=float),
+            np.ascontiguousarray(model.panel_length, dtype=float),
+            np.ascontiguousarray(model.panel_normal, dtype=float), w,
+            np.ascontiguousarray(w * (model.x - x_ref)), float(model.rho), float(model.g))
+    if fold:
+        _heading_kernel(*args, fold, fk, dphi)
+    else:
+        _heading_kernel_full(*args, fk, dphi)
     return fk, (dphi if fold else dphi[:, :, 0])
 
 
 def mirror_potentials(potential: np.ndarray, h: int) -> bool:
     """True if ``potential[..., m, h + p] == s_m potential[..., m, h - 1 - p]`` exactly for every
     frequency, station, mode and port panel p (``s_m``: -1, 1, -1 for sway, heave, roll), i.e. the
-    potentials have the parities :func:`striptheory.strip.excitation.mirror_parity` checks (compiled,
-    stops at the first mismatch, no temporaries)."""
-    pot = np.ascontiguousarray(potential, dtype=np.complex128)
-    return bool(_mirror_kernel(pot.reshape((-1,) + pot.shape[-2:]), int(h)))
+    potentials have the parities :func:`striptheory.strip.excitation.mirror_parity` checks.
 
-
-@njit(cache=True)
-def _mirror_kernel(pot, h):  # pragma: no cover - numba
-    for i in range(pot.shape[0]):
-        for m in range(3):
-            sign = 1.0 if m == 1 else -1.0
-            for p in range(pot.shape[2] - h):
-                if pot[i, m, h + p] != sign * pot[i, m, h - 1 - p]:
-                    return False
-    return True
+    In numpy (~2 ms once per run, ~1.5 ms more than a compiled loop, which would cost its compilation
+    and a cache load, ~4 ms, in every process)."""
+    pot = np.asarray(potential, dtype=np.complex128)
+    h = int(h)
+    sign = np.array([-1.0, 1.0, -1.0])[:, None]
+    return bool(np.array_equal(pot[..., h:], sign * pot[..., h - 1::-1][..., :pot.shape[-1] - h]))
 
 
 def trig_table(model: StripModel, omega, beta: float, fold: int = 0) -> tuple[np.ndarray, np.ndarray]:
     """``cos(k y sin b)`` and ``sin(k y sin b)`` (n, n_s, n_p - fold) on the panels from ``fold`` on (the
-    port panels of mirror-image sections, :func:`heading_excitation`), k = omega^2 / g."""
+    port panels of mirror-image sections, :func:`heading_excitation`), k = omega^2 / g.
+
+    Compiled: numpy's cos and sin of the same arguments (the same bits) take ~1.7x as long here."""
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
     k = omega**2 / model.g
     py = np.ascontiguousarray(model.panel_y[:, int(fold):], dtype=float)
@@ -105,12 +103,81 @@ def _trig_kernel(k, sin_b, py, cos_t, sin_t):  # pragma: no cover - numba
 @njit(cache=True)
 def _heading_kernel(k, omega, sin_b, cos_b, x_rel, y_ref, cos_t, sin_t, exp_kz, g1, g2, py, plen, pnrm, w,
                     wx, rho, g, fold, fk, dphi):  # pragma: no cover - numba
-    """Fills ``fk`` (n, 6) and ``dphi`` ((n, n_s, 2, fold) folded, or (n, n_s, 1, n_p)); see
-    :func:`heading_excitation` and the numpy functions of :mod:`striptheory.strip.excitation`.
+    """Fills ``fk`` (n, 6) and ``dphi`` (n, n_s, 2, fold), panels folded; see :func:`heading_excitation`
+    and the numpy functions of :mod:`striptheory.strip.excitation`.
 
-    Folded (panel ``fold - 1 - j`` the mirror of ``fold + j``: y, n_y and the roll normal odd, the rest
-    even, exp(i k y sin b) conjugate) the sums over a mirror pair are written in real arithmetic on the
-    port panel: ``e (E + E*) = 2 e Re E`` and ``e (E - E*) = 2i e Im E``."""
+    Panel ``fold - 1 - j`` is the mirror of ``fold + j`` (y, n_y and the roll normal odd, the rest
+    even, exp(i k y sin b) conjugate): the sums over a mirror pair are written in real arithmetic on the
+    port panel: ``e (E + E*) = 2 e Re E`` and ``e (E - E*) = 2i e Im E``. (Unfolded panels:
+    :func:`_heading_kernel_full`, a separate entry point with its own copy of the loops, so that the
+    common symmetric case compiles and loads only this one.)"""
+    n_w, n_s, n_p = exp_kz.shape
+    rg = rho * g
+    for n in range(n_w):
+        kn = k[n]
+        amp = kn * (-1j * g / omega[n])
+        f0 = 0.0j
+        f1 = 0.0j
+        f2 = 0.0j
+        f3 = 0.0j
+        f4 = 0.0j
+        f5 = 0.0j
+        for s in range(n_s):
+            pa = kn * (x_rel[s] * cos_b - y_ref * sin_b)
+            phase = complex(math.cos(pa), math.sin(pa))
+            ap = amp * phase
+            sway = 0.0
+            heave = 0.0
+            roll = 0.0
+            r1 = 0.0
+            rz = 0.0
+            ry = 0.0
+            for j in range(n_p - fold):
+                p = fold + j
+                c = cos_t[n, s, j]
+                sn = sin_t[n, s, j]
+                el = exp_kz[n, s, p] * plen[s, p]
+                n0 = pnrm[s, p, 0]
+                n1 = pnrm[s, p, 1]
+                sway += el * n0 * sn
+                heave += el * n1 * c
+                roll += el * pnrm[s, p, 2] * sn
+                lnz = plen[s, p] * n1
+                r1 += g1[n, s, p] * lnz * c
+                rz += g2[n, s, p] * lnz * c
+                ry += g1[n, s, p] * lnz * py[s, p] * sn
+                dphi[n, s, 0, j] = ap * (2j * (el * (n1 * sn + sin_b * n0 * c)))
+                dphi[n, s, 1, j] = ap * (2.0 * (el * (n1 * c - sin_b * n0 * sn)))
+            a_sway = 2j * sway
+            a_heave = complex(2.0 * heave, 0.0)
+            a_roll = 2j * roll
+            s1 = complex(2.0 * r1, 0.0)
+            sz = complex(2.0 * rz, 0.0)
+            sy = 2j * ry
+            c = -rg * phase
+            fy, fz, fr = c * a_sway, c * a_heave, c * a_roll
+            f1 += fy * w[s]
+            f5 += fy * wx[s]
+            f2 += fz * w[s]
+            f4 -= fz * wx[s]
+            f3 += fr * w[s]
+            dpdx = rg * 1j * kn * cos_b * phase * w[s]
+            f0 -= dpdx * s1
+            f4 -= dpdx * sz
+            f5 += dpdx * sy
+        fk[n, 0] = f0
+        fk[n, 1] = f1
+        fk[n, 2] = f2
+        fk[n, 3] = f3
+        fk[n, 4] = f4
+        fk[n, 5] = f5
+
+
+@njit(cache=True)
+def _heading_kernel_full(k, omega, sin_b, cos_b, x_rel, y_ref, cos_t, sin_t, exp_kz, g1, g2, py, plen,
+                         pnrm, w, wx, rho, g, fk, dphi):  # pragma: no cover - numba
+    """:func:`_heading_kernel` for panels that are not mirror pairs: complex sums over every panel,
+    ``dphi`` (n, n_s, 1, n_p)."""
     n_w, n_s, n_p = exp_kz.shape
     ey = np.empty(n_p, dtype=np.complex128)
     dp = np.empty(n_p, dtype=np.complex128)
@@ -128,58 +195,28 @@ def _heading_kernel(k, omega, sin_b, cos_b, x_rel, y_ref, cos_t, sin_t, exp_kz, 
             pa = kn * (x_rel[s] * cos_b - y_ref * sin_b)
             phase = complex(math.cos(pa), math.sin(pa))
             ap = amp * phase
-            if fold:
-                sway = 0.0
-                heave = 0.0
-                roll = 0.0
-                r1 = 0.0
-                rz = 0.0
-                ry = 0.0
-                for j in range(n_p - fold):
-                    p = fold + j
-                    c = cos_t[n, s, j]
-                    sn = sin_t[n, s, j]
-                    el = exp_kz[n, s, p] * plen[s, p]
-                    n0 = pnrm[s, p, 0]
-                    n1 = pnrm[s, p, 1]
-                    sway += el * n0 * sn
-                    heave += el * n1 * c
-                    roll += el * pnrm[s, p, 2] * sn
-                    lnz = plen[s, p] * n1
-                    r1 += g1[n, s, p] * lnz * c
-                    rz += g2[n, s, p] * lnz * c
-                    ry += g1[n, s, p] * lnz * py[s, p] * sn
-                    dphi[n, s, 0, j] = ap * (2j * (el * (n1 * sn + sin_b * n0 * c)))
-                    dphi[n, s, 1, j] = ap * (2.0 * (el * (n1 * c - sin_b * n0 * sn)))
-                a_sway = 2j * sway
-                a_heave = complex(2.0 * heave, 0.0)
-                a_roll = 2j * roll
-                s1 = complex(2.0 * r1, 0.0)
-                sz = complex(2.0 * rz, 0.0)
-                sy = 2j * ry
-            else:
-                for p in range(n_p):
-                    ey[p] = complex(cos_t[n, s, p], sin_t[n, s, p])
-                a_sway = 0.0j
-                a_heave = 0.0j
-                a_roll = 0.0j
-                s1 = 0.0j
-                sz = 0.0j
-                sy = 0.0j
-                for p in range(n_p):
-                    ep = exp_kz[n, s, p] * ey[p]
-                    el = ep * plen[s, p]
-                    a_sway += el * pnrm[s, p, 0]
-                    a_heave += el * pnrm[s, p, 1]
-                    a_roll += el * pnrm[s, p, 2]
-                    lnz = plen[s, p] * pnrm[s, p, 1]
-                    g1ey = g1[n, s, p] * ey[p]
-                    s1 += g1ey * lnz
-                    sz += (g2[n, s, p] * ey[p]) * lnz
-                    sy += g1ey * (lnz * py[s, p])
-                    dp[p] = ap * ep * ((pnrm[s, p, 1] + 1j * sin_b * pnrm[s, p, 0]) * plen[s, p])
-                for p in range(n_p):
-                    dphi[n, s, 0, p] = dp[p]
+            for p in range(n_p):
+                ey[p] = complex(cos_t[n, s, p], sin_t[n, s, p])
+            a_sway = 0.0j
+            a_heave = 0.0j
+            a_roll = 0.0j
+            s1 = 0.0j
+            sz = 0.0j
+            sy = 0.0j
+            for p in range(n_p):
+                ep = exp_kz[n, s, p] * ey[p]
+                el = ep * plen[s, p]
+                a_sway += el * pnrm[s, p, 0]
+                a_heave += el * pnrm[s, p, 1]
+                a_roll += el * pnrm[s, p, 2]
+                lnz = plen[s, p] * pnrm[s, p, 1]
+                g1ey = g1[n, s, p] * ey[p]
+                s1 += g1ey * lnz
+                sz += (g2[n, s, p] * ey[p]) * lnz
+                sy += g1ey * (lnz * py[s, p])
+                dp[p] = ap * ep * ((pnrm[s, p, 1] + 1j * sin_b * pnrm[s, p, 0]) * plen[s, p])
+            for p in range(n_p):
+                dphi[n, s, 0, p] = dp[p]
             c = -rg * phase
             fy, fz, fr = c * a_sway, c * a_heave, c * a_roll
             f1 += fy * w[s]

@@ -136,22 +136,35 @@ def froude_krylov_surge_many(model: StripModel, omega, wave_direction) -> np.nda
     only the port half is summed: the ``sin`` sums vanish and the ``cos`` sums double (equal to the
     full sums up to round-off).
     """
-    omega = np.atleast_1d(np.asarray(omega, dtype=float))
-    betas = np.atleast_1d(np.asarray(wave_direction, dtype=float))
-    k = omega**2 / model.g
+    return _fk_surge(_surge_panels(model), model, omega, wave_direction)
+
+
+def _surge_panels(model: StripModel) -> tuple:
+    """The model's arrays read by :func:`_fk_surge_kernel`, prepared once: x from mid-length, and
+    ``l n_z``, y, z of the panels (the port half only when the panels are mirror pairs), and that
+    flag."""
     lnz = model.panel_length * model.panel_normal[:, :, 1]
     py, pz = model.panel_y, model.panel_z
     half = _mirror_half(model)
     if half:  # port/starboard mirror panels: the sin sums cancel, the cos sums are twice the port ones
         lnz, py, pz = lnz[:, half:], py[:, half:], pz[:, half:]
     x = model.x - 0.5 * (model.x[0] + model.x[-1])
+    return (np.ascontiguousarray(x), np.ascontiguousarray(lnz, dtype=float),
+            np.ascontiguousarray(py, dtype=float), np.ascontiguousarray(pz, dtype=float), bool(half))
+
+
+def _fk_surge(panels: tuple, model: StripModel, omega, wave_direction) -> np.ndarray:
+    """:func:`froude_krylov_surge_many` with the panels of :func:`_surge_panels`."""
+    omega = np.atleast_1d(np.asarray(omega, dtype=float))
+    betas = np.atleast_1d(np.asarray(wave_direction, dtype=float))
+    k = omega**2 / model.g
+    x, lnz, py, pz, half = panels
     out = np.empty((omega.size, betas.size), dtype=complex)
     # b and pi - b have the same sin b (to round-off), hence the same station sums: each distinct once
     sin_u, which = np.unique(np.round(np.sin(betas), 14), return_inverse=True)
-    _fk_surge_kernel(np.ascontiguousarray(k), sin_u, which.astype(np.int64).ravel(), np.cos(betas),
-                     np.ascontiguousarray(x),
-                     np.ascontiguousarray(lnz, dtype=float), np.ascontiguousarray(py, dtype=float),
-                     np.ascontiguousarray(pz, dtype=float), bool(half), model.rho * model.g, out)
+    kernel = _fk_surge_kernel if half else _fk_surge_kernel_full
+    kernel(np.ascontiguousarray(k), sin_u, which.astype(np.int64).ravel(), np.cos(betas),
+           x, lnz, py, pz, model.rho * model.g, out)
     return out
 
 
@@ -178,12 +191,17 @@ def _filon_pair(phi, e):  # pragma: no cover - numba
 
 
 @njit(cache=True)
-def _fk_surge_kernel(k, sin_u, which, cos_b, x, lnz, py, pz, half, rho_g, out):  # pragma: no cover - numba
+def _fk_surge_kernel(k, sin_u, which, cos_b, x, lnz, py, pz, rho_g, out):  # pragma: no cover - numba
     """``out[f, m]`` = the Froude-Krylov surge force of :func:`froude_krylov_surge_many` at wave number
-    ``k[f]`` and heading m, of sin b ``sin_u[which[m]]`` and cos b ``cos_b[m]``: station sums
-    ``q_s = sum_p G1 lnz cos(k y sin b)`` (+ i sin; doubled cos sums on the port half if ``half``), once
+    ``k[f]`` and heading m, of sin b ``sin_u[which[m]]`` and cos b ``cos_b[m]``, for panels that are
+    mirror pairs (only the port ones given): station sums ``q_s = 2 sum_p G1 lnz cos(k y sin b)``, once
     per distinct sin b, ``G1 = expm1(k z) / k`` (series for |k z| < 1e-4, as
-    :func:`striptheory.strip.excitation.depth_factors`), then the Filon sum over x."""
+    :func:`striptheory.strip.excitation.depth_factors`), then the Filon sum over x.
+
+    Panels that are not mirror pairs: :func:`_fk_surge_kernel_full`, the same loops with complex
+    station sums. Two entry points with the loops written out in each (not one with a branch, nor
+    shared small callees, which compile slower): the common symmetric case compiles and loads only
+    this one."""
     n_s, n_p = lnz.shape
     g1 = np.empty((n_s, n_p))
     q = np.empty((sin_u.size, n_s), dtype=np.complex128)
@@ -201,19 +219,53 @@ def _fk_surge_kernel(k, sin_u, which, cos_b, x, lnz, py, pz, half, rho_g, out): 
         for u in range(sin_u.size):
             t = kf * sin_u[u]
             for s in range(n_s):
-                if half:
-                    acc = 0.0
-                    for p in range(n_p):
-                        acc += math.cos(t * py[s, p]) * g1[s, p]
-                    q[u, s] = 2.0 * acc
+                acc = 0.0
+                for p in range(n_p):
+                    acc += math.cos(t * py[s, p]) * g1[s, p]
+                q[u, s] = 2.0 * acc
+        for m in range(cos_b.size):
+            u = which[m]
+            alpha = kf * cos_b[m]
+            tot = 0.0j
+            ex = np.exp(1j * alpha * x[0])  # exp(i alpha x_j), advanced by exp(i alpha h_j)
+            for j in range(n_s - 1):
+                h = x[j + 1] - x[j]
+                phi = alpha * h
+                e = complex(math.cos(phi), math.sin(phi))
+                i0, i1 = _filon_pair(phi, e)
+                tot += h * ex * ((i0 - i1) * q[u, j] + i1 * q[u, j + 1])
+                ex = ex * e
+            out[f, m] = -rho_g * 1j * alpha * tot
+
+
+@njit(cache=True)
+def _fk_surge_kernel_full(k, sin_u, which, cos_b, x, lnz, py, pz, rho_g, out):  # pragma: no cover - numba
+    """:func:`_fk_surge_kernel` over every panel (sections not symmetric about y = 0): complex station
+    sums ``q_s = sum_p G1 lnz exp(i k y sin b)``."""
+    n_s, n_p = lnz.shape
+    g1 = np.empty((n_s, n_p))
+    q = np.empty((sin_u.size, n_s), dtype=np.complex128)
+    for f in range(k.size):
+        kf = k[f]
+        ks = kf if kf > 0 else 1.0
+        for s in range(n_s):
+            for p in range(n_p):
+                z = pz[s, p]
+                kz = kf * z
+                if abs(kz) < 1e-4:
+                    g1[s, p] = (z + 0.5 * kf * z**2) * lnz[s, p]
                 else:
-                    ac = 0.0
-                    as_ = 0.0
-                    for p in range(n_p):
-                        arg = t * py[s, p]
-                        ac += math.cos(arg) * g1[s, p]
-                        as_ += math.sin(arg) * g1[s, p]
-                    q[u, s] = ac + 1j * as_
+                    g1[s, p] = (math.expm1(kz) / ks) * lnz[s, p]
+        for u in range(sin_u.size):
+            t = kf * sin_u[u]
+            for s in range(n_s):
+                ac = 0.0
+                as_ = 0.0
+                for p in range(n_p):
+                    arg = t * py[s, p]
+                    ac += math.cos(arg) * g1[s, p]
+                    as_ += math.sin(arg) * g1[s, p]
+                q[u, s] = ac + 1j * as_
         for m in range(cos_b.size):
             u = which[m]
             alpha = kf * cos_b[m]
@@ -241,10 +293,16 @@ def surge_exciting_force(model: StripModel, omega, wave_direction, surge_added_m
     ``(1 + A11 / (rho V)) F_FK,1`` as in :func:`striptheory.strip.assembly.strip_coefficients` at U = 0,
     the Froude-Krylov part from :func:`froude_krylov_surge_many` (only |X| is needed for the damping).
     """
+    return _surge_exciting(model, omega, wave_direction, surge_added_mass, _surge_panels(model))
+
+
+def _surge_exciting(model: StripModel, omega, wave_direction, surge_added_mass: float, panels: tuple
+                    ) -> np.ndarray:
+    """:func:`surge_exciting_force` with the panels of :func:`_surge_panels`."""
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
     volume = section_hydrostatics(model)["volume"]
     ratio = surge_added_mass / (model.rho * volume) if volume > 0 else 0.0
-    return (1.0 + ratio) * froude_krylov_surge_many(model, omega, wave_direction)
+    return (1.0 + ratio) * _fk_surge(panels, model, omega, wave_direction)
 
 
 def surge_wave_damping(model: StripModel, omega, surge_added_mass: float) -> np.ndarray:
@@ -267,6 +325,7 @@ def surge_wave_damping(model: StripModel, omega, surge_added_mass: float) -> np.
     k = omega**2 / model.g
     counts = np.array([n_headings(kk, length) for kk in k])
     b11 = np.empty(omega.size)
+    panels = _surge_panels(model)  # once for every heading count
     for n in np.unique(counts):
         sel = counts == n
         # the sections are symmetric about y = 0, so |X1(theta)| = |X1(-theta)|: the nodes of
@@ -274,7 +333,7 @@ def surge_wave_damping(model: StripModel, omega, surge_added_mass: float) -> np.
         half = uniform_headings(n)[: n // 2 + 1]
         weight = np.full(half.size, 2.0)
         weight[0] = weight[-1] = 1.0
-        force = surge_exciting_force(model, omega[sel], half, surge_added_mass)
+        force = _surge_exciting(model, omega[sel], half, surge_added_mass, panels)
         integral = (np.abs(force) ** 2 @ weight) * (2.0 * np.pi / n)
         b11[sel] = omega[sel] ** 3 / (4.0 * np.pi * model.rho * model.g**3) * integral
     return b11
