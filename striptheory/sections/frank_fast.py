@@ -478,42 +478,118 @@ def _expe1_pair(x1, y1, x2, y2, tflat):
     return True, g1r, (-g1i if lo1 else g1i), g2r, (-g2i if lo2 else g2i)
 
 
+#: Rows of the work array of :func:`_vertex_values`: the FAST_ORDER + 1 complex Taylor coefficients of
+#: each point (gathered from the table), the offsets u (re, im), the reflection sign, the result (re, im).
+_WK_U = _NODE_FLOATS
+_WK_SIGN = _NODE_FLOATS + 2
+_WK_G = _NODE_FLOATS + 3
+WK_ROWS = _NODE_FLOATS + 5
+
+
 @njit(cache=True, fastmath={"contract"})
-def _vertex_values(kk, ep, ev, wd, wm, tflat, table, fdr, fdi, fmr, fmi):
+def _vertex_values(kk, ep, ev, wre, wim, tflat, table, fdr, fdi, fmr, fmi, wk):
     """F(K w) = exp(K w) E1(K w) + i pi sgn(Im w) exp(K w) (real and imaginary parts; sgn(0) = +1) at
-    the vertices for one field point, direct (``wd``) and mirror (``wm``); ``exp(K w) = ep ev``
-    (direct) and ``ep conj(ev)`` (mirror). The few values off the table (tiny or huge |K w|) are
-    evaluated in a second pass."""
+    the first ``nv = fdr.size`` vertices for one field point, direct (``wre[:nv] + i wim[:nv]``) and
+    mirror (``wre[h:h + nv] + i wim[h:h + nv]``, h = wre.size / 2: the rows of the pair data hold all
+    the vertices); ``exp(K w) = ep ev`` (direct) and ``ep conj(ev)`` (mirror).
+
+    exp(W) E1(W) is the table path of :func:`striptheory.sections.green.expe1_fast` in real arithmetic
+    (the same table and degree-6 Taylor polynomials, Estrin's scheme, fused multiply-adds), in three
+    loops over the 2 nv points: the node of each point and its offset, with the node's coefficients
+    gathered into the rows of ``wk`` (WK_ROWS, 2 nv) (scalar loads), the polynomials over those rows
+    (a loop without branches or indirect loads, which LLVM vectorises: four points per instruction),
+    and F. The few values off the table (tiny or huge |K w|) are evaluated in a second pass by the
+    general function."""
     epr = ep.real
     epi = ep.imag
     nv = fdr.size
+    n2 = 2 * nv
+    skip = wre.size // 2 - nv  # the mirror values of vertex v at h + v = q + skip for q >= nv
+    top = FAST_LEVEL_MAX - FAST_LEVEL_MIN
     off = False
-    for v in range(nv):
-        wdr = wd[v].real
-        wdi = wd[v].imag
-        wmr = wm[v].real
-        wmi = wm[v].imag
-        ok, gr, gi, hr, hi = _expe1_pair(-kk * wdr, kk * wdi, -kk * wmr, kk * wmi, tflat)
-        if not ok:
+    for q in range(n2):
+        qs = q if q < nv else q + skip
+        x = -kk * wre[qs]
+        y = kk * wim[qs]
+        ya = abs(y)
+        m = x if x > ya else ya
+        lev = ((_float_bits(m) >> 52) & 0x7FF) - 1023 - FAST_LEVEL_MIN  # floor(log2 m) - FAST_LEVEL_MIN
+        if x < 0.0 or lev < 0 or lev > top:
             off = True
-            gr = math.nan
-            hr = math.nan
+            for k in range(_NODE_FLOATS):
+                wk[k, q] = 0.0
+            wk[_WK_U, q] = math.nan
+            wk[_WK_U + 1, q] = 0.0
+            wk[_WK_SIGN, q] = 1.0
+            continue
+        sc = _LEVEL_SCALE[lev]
+        sx = x * sc
+        sy = ya * sc
+        ix = int(sx + 0.5)
+        iy = int(sy + 0.5)
+        base = ((lev * _NODES + iy) * _NODES + ix) * _NODE_FLOATS
+        for k in range(_NODE_FLOATS):
+            wk[k, q] = tflat[base + k]
+        wk[_WK_U, q] = ix - sx
+        wk[_WK_U + 1, q] = sy - iy
+        wk[_WK_SIGN, q] = -1.0 if y < 0.0 else 1.0
+    c0r = wk[0, :n2]
+    c0i = wk[1, :n2]
+    c1r = wk[2, :n2]
+    c1i = wk[3, :n2]
+    c2r = wk[4, :n2]
+    c2i = wk[5, :n2]
+    c3r = wk[6, :n2]
+    c3i = wk[7, :n2]
+    c4r = wk[8, :n2]
+    c4i = wk[9, :n2]
+    c5r = wk[10, :n2]
+    c5i = wk[11, :n2]
+    c6r = wk[12, :n2]
+    c6i = wk[13, :n2]
+    uur = wk[_WK_U, :n2]
+    uui = wk[_WK_U + 1, :n2]
+    sgn = wk[_WK_SIGN, :n2]
+    gre = wk[_WK_G, :n2]
+    gim = wk[_WK_G + 1, :n2]
+    for q in range(n2):  # Estrin's scheme, as _estrin
+        ur = uur[q]
+        ui = uui[q]
+        u2r = ur * ur - ui * ui
+        u2i = 2.0 * ur * ui
+        u4r = u2r * u2r - u2i * u2i
+        u4i = 2.0 * u2r * u2i
+        p0r = c0r[q] + c1r[q] * ur - c1i[q] * ui
+        p0i = c0i[q] + c1r[q] * ui + c1i[q] * ur
+        p1r = c2r[q] + c3r[q] * ur - c3i[q] * ui
+        p1i = c2i[q] + c3r[q] * ui + c3i[q] * ur
+        p2r = c4r[q] + c5r[q] * ur - c5i[q] * ui + c6r[q] * u2r - c6i[q] * u2i
+        p2i = c4i[q] + c5r[q] * ui + c5i[q] * ur + c6r[q] * u2i + c6i[q] * u2r
+        gre[q] = p0r + (u2r * p1r - u2i * p1i) + (u4r * p2r - u4i * p2i)
+        gim[q] = sgn[q] * (p0i + (u2r * p1i + u2i * p1r) + (u4r * p2i + u4i * p2r))
+    wdi = wim[:nv]
+    wmi = wim[nv + skip:n2 + skip]
+    gdr = gre[:nv]
+    gdi = gim[:nv]
+    gmr = gre[nv:n2]
+    gmi = gim[nv:n2]
+    for v in range(nv):
         evr = ev[v].real
         evi = ev[v].imag
-        sd = math.pi if wdi >= 0.0 else -math.pi
-        sm = math.pi if wmi >= 0.0 else -math.pi
-        fdr[v] = gr - sd * (epr * evi + epi * evr)
-        fdi[v] = gi + sd * (epr * evr - epi * evi)
-        fmr[v] = hr - sm * (epi * evr - epr * evi)
-        fmi[v] = hi + sm * (epr * evr + epi * evi)
-    if off:  # one call site of the general function (compile time), direct (q even) and mirror (odd)
-        for q in range(2 * nv):
-            v = q >> 1
-            mirror = (q & 1) == 1
+        sd = math.pi if wdi[v] >= 0.0 else -math.pi
+        sm = math.pi if wmi[v] >= 0.0 else -math.pi
+        fdr[v] = gdr[v] - sd * (epr * evi + epi * evr)
+        fdi[v] = gdi[v] + sd * (epr * evr - epi * evi)
+        fmr[v] = gmr[v] - sm * (epi * evr - epr * evi)
+        fmi[v] = gmi[v] + sm * (epr * evr + epi * evi)
+    if off:  # one call site of the general function (compile time), direct (q < nv) and mirror
+        for q in range(n2):
+            mirror = q >= nv
+            v = q - nv if mirror else q
             fr = fmr if mirror else fdr
             fi = fmi if mirror else fdi
             if fr[v] != fr[v]:
-                w = wm[v] if mirror else wd[v]
+                w = complex(wre[q + skip if mirror else q], wim[q + skip if mirror else q])
                 e = ep * (ev[v].conjugate() if mirror else ev[v])
                 g = expe1_fast(kk * w, table)
                 sg = math.pi if w.imag >= 0.0 else -math.pi
@@ -561,9 +637,9 @@ def _lid_row(fdr, fdi, fmr, fmi, alr, ali, lps, lpa, rs, ra):
 
 
 @njit(cache=True)
-def _assemble(kk, nrow, n, gy_, gz_, pa, alpha, alr, ali, fy, fz, fny, fnz, wd, wm, lps, lpa,
+def _assemble(kk, nrow, n, gy_, gz_, pa, alpha, alr, ali, fy, fz, fny, fnz, wre, wim, lps, lpa,
               prank_s, drank_s, prank_a, drank_a, table, ev, fdr, fdi, fmr, fmi,
-              rmat_s, rmat_a, pmat_s, pmat_a, u_s, u_a, up_s, up_a, v_s, v_a, zero):
+              rmat_s, rmat_a, pmat_s, pmat_a, u_s, u_a, up_s, up_a, v_s, v_a, zero, wk):
     """Even and odd influence matrices at wave number ``kk`` for the first ``nrow`` unknowns (n: hull
     only; n + n_lid: with the lid), as real parts and rank-one imaginary parts:
     ``A = rmat + i u v^T`` (nrow, nrow) collocation, ``P = pmat + i up v^T`` (n, nrow) potentials.
@@ -598,8 +674,8 @@ def _assemble(kk, nrow, n, gy_, gz_, pa, alpha, alr, ali, fy, fz, fny, fnz, wd, 
             u_s[i] = -2.0 * TWO_PI * ep.real
             u_a[i] = 2.0 * TWO_PI * ep.imag
         # F(K w) = exp(K w) E1(K w) + i pi sgn(Im w) exp(K w) at every vertex, direct and mirror
-        _vertex_values(kk, ep, ev[:nvu], wd[i, :nvu], wm[i, :nvu], tflat, table, fdr[:nvu], fdi[:nvu],
-                       fmr[:nvu], fmi[:nvu])
+        _vertex_values(kk, ep, ev[:nvu], wre[i], wim[i], tflat, table, fdr[:nvu], fdi[:nvu], fmr[:nvu],
+                       fmi[:nvu], wk)
         # panel integrals over the hull panels (vertices j, j + 1) and the lid panels (j + 1, j + 2)
         h = n + 1  # hull vertices; lid panels from vertex h
         ve = nrow + 2  # one past the last vertex of the last unknown
@@ -682,6 +758,9 @@ def frank_fast_setup(vy, vz, curv, lid_y, rhs_s0, rhs_a0):
     # panel and its mirror, even and odd combinations)
     wd = (fz[:, None] + gz_[None, :]) + 1j * (fy[:, None] - gy_[None, :])
     wm = (fz[:, None] + gz_[None, :]) + 1j * (fy[:, None] + gy_[None, :])
+    wboth = np.concatenate((wd, wm), axis=1)  # (n_f, 2 n_v): direct then mirror, real and imaginary apart
+    wre = np.ascontiguousarray(wboth.real)
+    wim = np.ascontiguousarray(wboth.imag)
     ld = _log_cut_positive(wd)
     lm = _log_cut_positive(wm)
     lpd = -2.0 * ((ld[:, pa + 1] - ld[:, pa]) * alpha).real
@@ -689,7 +768,7 @@ def frank_fast_setup(vy, vz, curv, lid_y, rhs_s0, rhs_a0):
     lps = np.ascontiguousarray(lpd + lpm)  # C order: the kernel's row slices are contiguous
     lpa = np.ascontiguousarray(lpd - lpm)
     geometry = (gy_, gz_, pa, alpha, np.ascontiguousarray(alpha.real), np.ascontiguousarray(alpha.imag),
-                fy, fz, fny, fnz, wd, wm, lps, lpa, prank_s, drank_s, prank_a, drank_a)
+                fy, fz, fny, fnz, wre, wim, lps, lpa, prank_s, drank_s, prank_a, drank_a)
     return geometry, phi_inf_s, phi_inf_a
 
 
@@ -703,7 +782,7 @@ def frank_fast_frequencies(geometry, n, lid_on, lid_full, kks, rhs_s, rhs_a, tab
     own (the work arrays are overwritten), so any split of ``0:n_w`` gives the same numbers, bit for
     bit: long solves are called in chunks so that Ctrl-C is taken between two of them.
     """
-    (gy_, gz_, pa, alpha, alr, ali, fy, fz, fny, fnz, wd, wm, lps, lpa,
+    (gy_, gz_, pa, alpha, alr, ali, fy, fz, fny, fnz, wre, wim, lps, lpa,
      prank_s, drank_s, prank_a, drank_a) = geometry
     nf = pa.size
     nl = nf - n
@@ -727,6 +806,7 @@ def frank_fast_frequencies(geometry, n, lid_on, lid_full, kks, rhs_s, rhs_a, tab
     v_s = np.empty(nf)
     v_a = np.empty(nf)
     zero = np.zeros(nf)
+    wk = np.empty((WK_ROWS, 2 * nv))  # E1 work rows (_vertex_values)
     work = np.empty((nf, nf))
     cwork = np.empty((2 * nf, 2 * nf))  # the real form of the complex system (fallback)
     piv = np.empty(2 * nf, dtype=np.int64)
@@ -741,9 +821,9 @@ def frank_fast_frequencies(geometry, n, lid_on, lid_full, kks, rhs_s, rhs_a, tab
         ra = rhs_a[w if rhs_a.shape[0] > 1 else 0]
         # one assembly for both methods: the plain system is the leading (n, n) block of the lid system
         nrow = nf if x > 0.0 else n
-        _assemble(kk, nrow, n, gy_, gz_, pa, alpha, alr, ali, fy, fz, fny, fnz, wd, wm, lps, lpa,
+        _assemble(kk, nrow, n, gy_, gz_, pa, alpha, alr, ali, fy, fz, fny, fnz, wre, wim, lps, lpa,
                   prank_s, drank_s, prank_a, drank_a, table, ev, fdr, fdi, fmr, fmi,
-                  rmat_s, rmat_a, pmat_s, pmat_a, u_s, u_a, up_s, up_a, v_s, v_a, zero)
+                  rmat_s, rmat_a, pmat_s, pmat_a, u_s, u_a, up_s, up_a, v_s, v_a, zero, wk)
         # far field H^+ = -2 pi i sum sigma_j (e_j +- conj e_j), e_j = Q_j / K: (-4 pi i / K) v_s^T sigma
         # (even), (4 pi / K) v_a^T sigma (odd)
         hf_s = complex(0.0, -2.0 * TWO_PI / kk)
