@@ -177,11 +177,13 @@ def test_kernel_expe1_against_scipy(scale):
     assert np.max(np.abs(expe1_fast_vec(z) - ref) / np.abs(ref)) < tol
 
 
+@pytest.mark.parametrize("weight", [1.0, 0.3, 0.0])
 @pytest.mark.parametrize("case", ["random", "near_singular_real_part", "singular_real_part"])
-def test_rank_one_solve_against_a_direct_complex_solve(case):
+def test_rank_one_solve_against_a_direct_complex_solve(case, weight):
     # (R + i u v^T) sigma = b by one real LU and Sherman-Morrison, or the LU of the whole system where R is
-    # (near-)singular; potentials (P + i up v^T) sigma and far-field sums hf v^T sigma, weighted by c
-    from striptheory.sections.frank_fast import _solve_rank_one
+    # (near-)singular; potentials (P + i up v^T) sigma and far-field sums hf v^T sigma, as the blend
+    # (1 - weight) plain (the leading n x n block) + weight lid (all m unknowns), even and odd problems
+    from striptheory.sections.frank_fast import _solve_block
 
     rng = np.random.default_rng(11)
     m, n, nr = 9, 7, 2  # 7 hull rows, 2 lid rows (zero right-hand side there)
@@ -199,16 +201,33 @@ def test_rank_one_solve_against_a_direct_complex_solve(case):
             u[-1] = 1.0
     p, up = rng.standard_normal((n, m)), rng.standard_normal(n)
     rhs = rng.standard_normal((n, nr)) + 1j * rng.standard_normal((n, nr))
-    c, hf = 0.7, 0.3 - 1.1j
-    phi = np.zeros((n, nr), dtype=complex)
-    h = np.zeros(nr, dtype=complex)
-    _solve_rank_one(r, u, v, p, up, rhs, m, n, c, hf, np.empty((m, m)), np.empty(2 * m, dtype=np.int64),
-                    np.empty((1 + 2 * nr, m)), np.empty((nr, 2 * m)), np.empty((2 * m, 2 * m)), phi, h)
-    a = r + 1j * np.outer(u, v)
-    b = np.zeros((m, nr), dtype=complex)
-    b[:n] = rhs
-    sig = np.linalg.solve(a, b)
-    ref_phi = c * ((p + 1j * np.outer(up, v)) @ sig)
-    ref_h = c * hf * (v @ sig)
-    assert np.max(np.abs(phi - ref_phi)) < 1e-12 * np.max(np.abs(ref_phi))
-    assert np.max(np.abs(h - ref_h)) < 1e-12 * np.max(np.abs(ref_h))
+    kk = 0.37
+    # the odd problem: the same matrices, other right-hand sides
+    rhs_a = rng.standard_normal((n, nr)) + 1j * rng.standard_normal((n, nr))
+    mats = tuple(np.ascontiguousarray(x[None]) for x in (r, r, p, p, u, u, up, up, v, v))
+    phi_s = np.zeros((1, n, nr), dtype=complex)
+    phi_a = np.zeros((1, n, nr), dtype=complex)
+    h_s = np.zeros((1, nr), dtype=complex)
+    h_a = np.zeros((1, nr), dtype=complex)
+    _solve_block(n, np.array([kk]), rhs[None], rhs_a[None], 0, 1, np.array([weight]), mats, phi_s, phi_a,
+                 h_s, h_a)
+
+    def direct(b_port, hf):
+        phi_ref = np.zeros((n, nr), dtype=complex)
+        h_ref = np.zeros(nr, dtype=complex)
+        for mm, c in ((n, 1.0 - weight), (m, weight)):
+            if c == 0.0:
+                continue
+            a = r[:mm, :mm] + 1j * np.outer(u[:mm], v[:mm])
+            b = np.zeros((mm, nr), dtype=complex)
+            b[:n] = b_port
+            sig = np.linalg.solve(a, b)
+            phi_ref += c * ((p[:, :mm] + 1j * np.outer(up, v[:mm])) @ sig)
+            h_ref += c * hf * (v[:mm] @ sig)
+        return phi_ref, h_ref
+
+    for phi, h, b_port, hf in ((phi_s[0], h_s[0], rhs, -4j * np.pi / kk),
+                               (phi_a[0], h_a[0], rhs_a, 4 * np.pi / kk)):
+        ref_phi, ref_h = direct(b_port, hf)
+        assert np.max(np.abs(phi - ref_phi)) < 1e-12 * np.max(np.abs(ref_phi))
+        assert np.max(np.abs(h - ref_h)) < 1e-12 * np.max(np.abs(ref_h))

@@ -9,12 +9,12 @@ path, kept for verification), organised for speed:
   and odd sums of the panel and its mirror) and the panel factors ``1 / c``;
 * per frequency, one F(K w) per (field point, vertex) pair and mirror, shared by the symmetric and the
   antisymmetric problems, with exp(W) E1(W) from the node table of :func:`green.expe1_fast` (the same
-  table and Taylor polynomials, evaluated in real arithmetic with fused multiply-adds, direct and
-  mirror side by side; :func:`_expe1_pair`);
+  table and Taylor polynomials, evaluated in real arithmetic with fused multiply-adds, the
+  polynomials of a row's points in a vectorised loop; :func:`_vertex_values`);
 * real matrices: the imaginary part of G, ``-2 pi Re exp(K w)``, is separable,
   ``exp(K w) = exp(K (z + i y)) exp(K (zeta - i eta))``, so the imaginary parts of the collocation and
   potential matrices of each parity are of rank one (``u v^T``); each system is solved by one real LU
-  and the Sherman-Morrison formula (:func:`_solve_rank_one`), with the complex LU of the whole system
+  and the Sherman-Morrison formula (:func:`_solve_block`), with the complex LU of the whole system
   where the real part is near-singular (the section's standing-wave problem has a solution there);
 * the lid unknowns and rows only where they are needed (``irregular="auto"``, see
   :func:`striptheory.sections.frank.lid_wave_number`);
@@ -36,7 +36,7 @@ from striptheory.sections.green import (
     FAST_LEVEL_MAX,
     FAST_LEVEL_MIN,
     FAST_ORDER,
-    expe1_fast,
+    expe1_left_off_table,
     rankine_segment,
 )
 
@@ -310,7 +310,7 @@ def lu_solve_real(a, m, piv, b, nb):
             br[i] = (br[i] - acc) / a[i, i]
 
 
-#: Largest accepted growth (|x| + |y t|) / |sigma| of the rank-one update in :func:`_solve_rank_one`;
+#: Largest accepted growth (|x| + |y t|) / |sigma| of the rank-one update in :func:`_solve_block`;
 #: beyond it (the real part of the system is near-singular) the complex LU of the whole system is used.
 GROWTH_MAX = 100.0
 
@@ -324,158 +324,10 @@ def _dot(a, b):
     return acc
 
 
-@njit(cache=True)
-def _solve_rank_one(rmat, u, v, pmat, up, rhs, m, n, c, hf, work, piv, xr, sig, cwork, phi_out, h_out):
-    """Solve ``(R + i u v^T) sigma = b`` for the port right-hand sides ``rhs`` (n, n_r) (zero on the lid
-    rows) on the leading (m, m) block and add ``c`` times the potentials ``(P + i up v^T) sigma`` and
-    ``hf`` times the far-field sums ``v^T sigma`` to the outputs.
-
-    R, P, u, v, up are real: the imaginary part of the Frank matrices is the rank-one term of the
-    separable ``-2 pi i Re exp(K w)``. By Sherman-Morrison, with x = R^-1 b and y = R^-1 u (one real LU,
-    1 + 2 n_r real right-hand sides, the rows of ``xr``): ``t = v^T sigma = v^T x / (1 + i v^T y)``,
-    ``sigma = x - i y t``. Where R is near-singular (the standing-wave problem of the section has a
-    solution at this wave number) x and y t grow and cancel: if ``(|x| + |y t|) / |sigma| > GROWTH_MAX``
-    the whole complex system is factored instead, in its real form ``[[R, -S], [S, R]]`` with
-    ``S = u v^T`` (the same LU, :func:`lu_factor_real`, on 2 m unknowns: no complex LU to compile; the
-    singular values are those of the complex matrix), so the result keeps the accuracy of a direct
-    solve. Work space: ``work`` (m, m), ``piv`` (2 m,), ``xr`` (1 + 2 n_r, m), ``sig`` (n_r, 2 m) and
-    ``cwork`` (2 m, 2 m), all real.
-    """
-    nr = rhs.shape[1]
-    nb = 1 + 2 * nr
-    for i in range(m):
-        wi = work[i, :m]
-        ri = rmat[i, :m]
-        for j in range(m):
-            wi[j] = ri[j]
-    direct = not lu_factor_real(work, m, piv)  # R exactly singular: the complex system below
-    for i in range(m):
-        xr[0, i] = u[i]
-    for r in range(nr):
-        for i in range(m):
-            b = rhs[i, r] if i < n else 0j
-            xr[2 * r + 1, i] = b.real
-            xr[2 * r + 2, i] = b.imag
-    if not direct:
-        lu_solve_real(work, m, piv, xr, nb)
-    vm = v[:m]
-    y = xr[0, :m]
-    vy = _dot(vm, y)
-    ymax = 0.0
-    for j in range(m):
-        ymax = max(ymax, abs(y[j]))
-    for r in range(nr if not direct else 0):
-        xa = xr[2 * r + 1, :m]
-        xb = xr[2 * r + 2, :m]
-        t = complex(_dot(vm, xa), _dot(vm, xb)) / complex(1.0, vy)
-        # sigma = x - i y t, in place of x (real part in xa, imaginary part in xb)
-        xmax = 0.0
-        smax = 0.0
-        for j in range(m):
-            sr = xa[j] + y[j] * t.imag
-            si = xb[j] - y[j] * t.real
-            xmax = max(xmax, abs(xa[j]) + abs(xb[j]))
-            smax = max(smax, abs(sr) + abs(si))
-            xa[j] = sr
-            xb[j] = si
-        if xmax + ymax * (abs(t.real) + abs(t.imag)) > GROWTH_MAX * smax:
-            direct = True
-    if direct:  # the complex system R + i u v^T as a whole, in its real form [[R, -S], [S, R]], S = u v^T
-        m2 = 2 * m
-        for i in range(m):
-            ui = u[i]
-            wa = cwork[i, :m2]
-            wb = cwork[m + i, :m2]
-            ri = rmat[i, :m]
-            for j in range(m):
-                s_ = ui * v[j]
-                wa[j] = ri[j]
-                wa[m + j] = -s_
-                wb[j] = s_
-                wb[m + j] = ri[j]
-        singular = not lu_factor_real(cwork, m2, piv)
-        if singular:
-            raise ZeroDivisionError("singular Frank system")
-        for r in range(nr):
-            xs = sig[r, :m2]
-            for i in range(m):
-                b = rhs[i, r] if i < n else 0j
-                xs[i] = b.real
-                xs[m + i] = b.imag
-        lu_solve_real(cwork, m2, piv, sig, nr)
-        for r in range(nr):
-            for j in range(m):
-                xr[2 * r + 1, j] = sig[r, j]
-                xr[2 * r + 2, j] = sig[r, m + j]
-    for r in range(nr):
-        sa = xr[2 * r + 1, :m]
-        sb = xr[2 * r + 2, :m]
-        t = complex(_dot(vm, sa), _dot(vm, sb))
-        h_out[r] += c * (hf * t)
-        for i in range(n):
-            pi_ = pmat[i, :m]
-            phi_out[i, r] += c * complex(_dot(pi_, sa) - up[i] * t.imag, _dot(pi_, sb) + up[i] * t.real)
-
-
 #: Node count per axis of a table level (:func:`striptheory.sections.green.expe1_table`), and the
 #: floats per node (FAST_ORDER + 1 complex coefficients).
 _NODES = 2 * FAST_CELLS + 1
 _NODE_FLOATS = 2 * (FAST_ORDER + 1)
-
-
-@njit(cache=True, fastmath={"contract"})
-def _estrin(c, ur, ui):
-    """``c0 + c1 u + ... + c6 u^6`` (complex c_n as float pairs in ``c``, u = ur + i ui) by Estrin's
-    scheme ``(c0 + c1 u) + u^2 (c2 + c3 u) + u^4 (c4 + c5 u + c6 u^2)``, in real arithmetic."""
-    u2r = ur * ur - ui * ui
-    u2i = 2.0 * ur * ui
-    u4r = u2r * u2r - u2i * u2i
-    u4i = 2.0 * u2r * u2i
-    p0r = c[0] + c[2] * ur - c[3] * ui
-    p0i = c[1] + c[2] * ui + c[3] * ur
-    p1r = c[4] + c[6] * ur - c[7] * ui
-    p1i = c[5] + c[6] * ui + c[7] * ur
-    p2r = c[8] + c[10] * ur - c[11] * ui + c[12] * u2r - c[13] * u2i
-    p2i = c[9] + c[10] * ui + c[11] * ur + c[12] * u2i + c[13] * u2r
-    gr = p0r + (u2r * p1r - u2i * p1i) + (u4r * p2r - u4i * p2i)
-    gi = p0i + (u2r * p1i + u2i * p1r) + (u4r * p2i + u4i * p2r)
-    return gr, gi
-
-
-@njit(cache=True, fastmath={"contract"})
-def _expe1_pair(x1, y1, x2, y2, tflat):
-    """exp(W) E1(W) (real and imaginary parts) at the two points ``W = -x + i y`` on the table: the table
-    path of :func:`striptheory.sections.green.expe1_fast` in real arithmetic on the flat float view
-    ``tflat`` of the node table, with
-    fused multiply-adds (``contract``: one rounding less per product, nothing else), two at a time
-    (the same code twice side by side, which LLVM packs into vector instructions). Returns
-    ``(on_table, g1r, g1i, g2r, g2i)``; ``on_table`` False if either point is off the table (x < 0,
-    max(x, |y|) out of the levels): the caller evaluates those apart (a call to the general function
-    here would keep LLVM from optimising the loop around it)."""
-    lo1 = y1 < 0.0
-    lo2 = y2 < 0.0
-    ya1 = -y1 if lo1 else y1
-    ya2 = -y2 if lo2 else y2
-    m1 = x1 if x1 > ya1 else ya1
-    m2 = x2 if x2 > ya2 else ya2
-    lev1 = ((_float_bits(m1) >> 52) & 0x7FF) - 1023 - FAST_LEVEL_MIN  # floor(log2 m) - FAST_LEVEL_MIN
-    lev2 = ((_float_bits(m2) >> 52) & 0x7FF) - 1023 - FAST_LEVEL_MIN
-    top = FAST_LEVEL_MAX - FAST_LEVEL_MIN
-    if x1 < 0.0 or x2 < 0.0 or lev1 < 0 or lev2 < 0 or lev1 > top or lev2 > top:
-        return False, 0.0, 0.0, 0.0, 0.0
-    sc1 = _LEVEL_SCALE[lev1]
-    sc2 = _LEVEL_SCALE[lev2]
-    sx1 = x1 * sc1
-    sy1 = ya1 * sc1
-    sx2 = x2 * sc2
-    sy2 = ya2 * sc2
-    ix1 = int(sx1 + 0.5)
-    iy1 = int(sy1 + 0.5)
-    ix2 = int(sx2 + 0.5)
-    iy2 = int(sy2 + 0.5)
-    g1r, g1i = _estrin(tflat[((lev1 * _NODES + iy1) * _NODES + ix1) * _NODE_FLOATS:], ix1 - sx1, sy1 - iy1)
-    g2r, g2i = _estrin(tflat[((lev2 * _NODES + iy2) * _NODES + ix2) * _NODE_FLOATS:], ix2 - sx2, sy2 - iy2)
-    return True, g1r, (-g1i if lo1 else g1i), g2r, (-g2i if lo2 else g2i)
 
 
 #: Rows of the work array of :func:`_vertex_values`: the FAST_ORDER + 1 complex Taylor coefficients of
@@ -487,7 +339,7 @@ WK_ROWS = _NODE_FLOATS + 5
 
 
 @njit(cache=True, fastmath={"contract"})
-def _vertex_values(kk, ep, ev, wre, wim, tflat, table, fdr, fdi, fmr, fmi, wk):
+def _vertex_values(kk, ep, ev, wre, wim, tflat, fdr, fdi, fmr, fmi, wk):
     """F(K w) = exp(K w) E1(K w) + i pi sgn(Im w) exp(K w) (real and imaginary parts; sgn(0) = +1) at
     the first ``nv = fdr.size`` vertices for one field point, direct (``wre[:nv] + i wim[:nv]``) and
     mirror (``wre[h:h + nv] + i wim[h:h + nv]``, h = wre.size / 2: the rows of the pair data hold all
@@ -498,8 +350,10 @@ def _vertex_values(kk, ep, ev, wre, wim, tflat, table, fdr, fdi, fmr, fmi, wk):
     loops over the 2 nv points: the node of each point and its offset, with the node's coefficients
     gathered into the rows of ``wk`` (WK_ROWS, 2 nv) (scalar loads), the polynomials over those rows
     (a loop without branches or indirect loads, which LLVM vectorises: four points per instruction),
-    and F. The few values off the table (tiny or huge |K w|) are evaluated in a second pass by the
-    general function."""
+    and F. The few values off the table (tiny or huge |K w|) are evaluated in a second pass by
+    :func:`striptheory.sections.green.expe1_left_off_table` (Re W <= 0 here: the rest of the general
+    :func:`~striptheory.sections.green.expe1_fast`, the continued fraction above all, would only add
+    compilation time)."""
     epr = ep.real
     epi = ep.imag
     nv = fdr.size
@@ -582,19 +436,22 @@ def _vertex_values(kk, ep, ev, wre, wim, tflat, table, fdr, fdi, fmr, fmi, wk):
         fdi[v] = gdi[v] + sd * (epr * evr - epi * evi)
         fmr[v] = gmr[v] - sm * (epi * evr - epr * evi)
         fmi[v] = gmi[v] + sm * (epr * evr + epi * evi)
-    if off:  # one call site of the general function (compile time), direct (q < nv) and mirror
+    if off:  # one call site (compile time), direct (q < nv) and mirror
         for q in range(n2):
             mirror = q >= nv
             v = q - nv if mirror else q
             fr = fmr if mirror else fdr
             fi = fmi if mirror else fdi
             if fr[v] != fr[v]:
-                w = complex(wre[q + skip if mirror else q], wim[q + skip if mirror else q])
+                qs = q + skip if mirror else q
                 e = ep * (ev[v].conjugate() if mirror else ev[v])
-                g = expe1_fast(kk * w, table)
-                sg = math.pi if w.imag >= 0.0 else -math.pi
+                y = kk * wim[qs]
+                # Re W <= 0 (the setup checks it); W = 0 (a field point on a vertex) cannot occur
+                g = expe1_left_off_table(-kk * wre[qs], abs(y))
+                gi = -g.imag if y < 0.0 else g.imag
+                sg = math.pi if wim[qs] >= 0.0 else -math.pi
                 fr[v] = g.real - sg * e.imag
-                fi[v] = g.imag + sg * e.real
+                fi[v] = gi + sg * e.real
 
 
 @njit(cache=True)
@@ -634,67 +491,6 @@ def _lid_row(fdr, fdi, fmr, fmi, alr, ali, lps, lpa, rs, ra):
         qsr, qsi, qar, qai = _panel_sums(fdr, fdi, fmr, fmi, j, alr[j], ali[j])
         rs[j] = lps[j] - 2.0 * qsr
         ra[j] = lpa[j] - 2.0 * qar
-
-
-@njit(cache=True)
-def _assemble(kk, nrow, n, gy_, gz_, pa, alpha, alr, ali, fy, fz, fny, fnz, wre, wim, lps, lpa,
-              prank_s, drank_s, prank_a, drank_a, table, ev, fdr, fdi, fmr, fmi,
-              rmat_s, rmat_a, pmat_s, pmat_a, u_s, u_a, up_s, up_a, v_s, v_a, zero, wk):
-    """Even and odd influence matrices at wave number ``kk`` for the first ``nrow`` unknowns (n: hull
-    only; n + n_lid: with the lid), as real parts and rank-one imaginary parts:
-    ``A = rmat + i u v^T`` (nrow, nrow) collocation, ``P = pmat + i up v^T`` (n, nrow) potentials.
-
-    The imaginary part of G, ``-2 pi Re exp(K w)``, is separable,
-    ``exp(K w) = exp(K (z + i y)) exp(K (zeta - i eta))``; its panel integrals over a panel and its
-    mirror are ``Re(e_P Q_j) +- Re(e_P conj Q_j)`` with ``Q_j = int_j exp(K (zeta - i eta)) dl K``:
-    ``2 Re e_P Re Q_j`` (even) and ``-2 Im e_P Im Q_j`` (odd), so ``v_s = Re Q``, ``v_a = Im Q``.
-    With the lid, the leading (n, n) blocks are the matrices of the plain method (same values).
-    """
-    ik = 1.0 / kk
-    nvu = pa[nrow - 1] + 2
-    tflat = table.view(np.float64).ravel()  # (levels, nodes, nodes, order + 1, re / im), a view
-    for v in range(nvu):
-        ev[v] = math.exp(kk * gz_[v]) * complex(math.cos(kk * gy_[v]), -math.sin(kk * gy_[v]))
-    for j in range(nrow):
-        a = pa[j]
-        q = (ev[a + 1] - ev[a]) * alpha[j]
-        v_s[j] = q.real
-        v_a[j] = q.imag
-    for i in range(nrow):
-        ep = math.exp(kk * fz[i]) * complex(math.cos(kk * fy[i]), math.sin(kk * fy[i]))
-        nnr = fnz[i]
-        nni = fny[i]
-        if i < n:
-            epn = ep * complex(nnr, nni)
-            u_s[i] = -2.0 * TWO_PI * epn.real
-            u_a[i] = 2.0 * TWO_PI * epn.imag
-            up_s[i] = -2.0 * TWO_PI * ik * ep.real
-            up_a[i] = 2.0 * TWO_PI * ik * ep.imag
-        else:
-            u_s[i] = -2.0 * TWO_PI * ep.real
-            u_a[i] = 2.0 * TWO_PI * ep.imag
-        # F(K w) = exp(K w) E1(K w) + i pi sgn(Im w) exp(K w) at every vertex, direct and mirror
-        _vertex_values(kk, ep, ev[:nvu], wre[i], wim[i], tflat, table, fdr[:nvu], fdi[:nvu], fmr[:nvu],
-                       fmi[:nvu], wk)
-        # panel integrals over the hull panels (vertices j, j + 1) and the lid panels (j + 1, j + 2)
-        h = n + 1  # hull vertices; lid panels from vertex h
-        ve = nrow + 2  # one past the last vertex of the last unknown
-        if i < n:
-            _hull_row(fdr[:h], fdi[:h], fmr[:h], fmi[:h], alr, ali, nnr, nni, ik, lps[i], lpa[i], drank_s[i],
-                      drank_a[i], prank_s[i], prank_a[i], rmat_s[i, :n], rmat_a[i, :n], pmat_s[i, :n],
-                      pmat_a[i, :n])
-            nz = nrow - n  # the lid unknowns: no Rankine part
-            _hull_row(fdr[h:ve], fdi[h:ve], fmr[h:ve], fmi[h:ve], alr[n:], ali[n:], nnr, nni, ik, lps[i, n:],
-                      lpa[i, n:], zero[:nz], zero[:nz], zero[:nz], zero[:nz], rmat_s[i, n:nrow],
-                      rmat_a[i, n:nrow], pmat_s[i, n:nrow], pmat_a[i, n:nrow])
-        else:
-            _lid_row(fdr[:h], fdi[:h], fmr[:h], fmi[:h], alr, ali, lps[i], lpa[i], rmat_s[i, :n],
-                     rmat_a[i, :n])
-            _lid_row(fdr[h:ve], fdi[h:ve], fmr[h:ve], fmi[h:ve], alr[n:], ali[n:], lps[i, n:], lpa[i, n:],
-                     rmat_s[i, n:nrow], rmat_a[i, n:nrow])
-        if i >= n:
-            rmat_s[i, i] -= TWO_PI
-            rmat_a[i, i] -= TWO_PI
 
 
 @njit(cache=True)
@@ -761,6 +557,8 @@ def frank_fast_setup(vy, vz, curv, lid_y, rhs_s0, rhs_a0):
     wboth = np.concatenate((wd, wm), axis=1)  # (n_f, 2 n_v): direct then mirror, real and imaginary apart
     wre = np.ascontiguousarray(wboth.real)
     wim = np.ascontiguousarray(wboth.imag)
+    if np.any(wre > 0.0):  # the kernel's exp(W) E1(W) covers Re W <= 0 only
+        raise ValueError("section panels above the waterline z = 0")
     ld = _log_cut_positive(wd)
     lm = _log_cut_positive(wm)
     lpd = -2.0 * ((ld[:, pa + 1] - ld[:, pa]) * alpha).real
@@ -772,41 +570,153 @@ def frank_fast_setup(vy, vz, curv, lid_y, rhs_s0, rhs_a0):
     return geometry, phi_inf_s, phi_inf_a
 
 
-@njit(cache=True, nogil=True)
+#: Wave numbers assembled by one call of :func:`_assemble_block` before :func:`_solve_block` solves them
+#: (four (B, n_f, n_f) real matrices: ~0.3 MB per 16 wave numbers at n_f = 48 unknowns).
+BLOCK = 16
+
+
 def frank_fast_frequencies(geometry, n, lid_on, lid_full, kks, rhs_s, rhs_a, table, lo, hi,
                            phi_s, phi_a, h_s, h_a, weight):
     """The wave numbers ``kks[lo:hi]`` of :func:`frank_fast_kernel`: fills rows ``lo:hi`` of the outputs
     ``phi_s, phi_a`` (n_w, n, n_r), ``h_s, h_a`` (n_w, n_r) (zero on entry) and ``weight`` (n_w,).
 
     ``geometry`` from :func:`frank_fast_setup`; ``n`` hull panels. Each wave number is solved on its
-    own (the work arrays are overwritten), so any split of ``0:n_w`` gives the same numbers, bit for
-    bit: long solves are called in chunks so that Ctrl-C is taken between two of them.
+    own, so any split of ``0:n_w`` gives the same numbers, bit for bit: long solves are called in
+    chunks so that Ctrl-C is taken between two of them.
+
+    Blocks of :data:`BLOCK` wave numbers are assembled by one compiled call (:func:`_assemble_block`)
+    and solved by another (:func:`_solve_block`), both releasing the GIL: two entry points rather than
+    one compiled loop calling both, because numba optimises every callee again inside each caller's
+    module, and one module holding the assembly and the solves took ~4 s more to compile (issue 19).
+    """
+    nf = geometry[2].size
+    b = max(1, min(BLOCK, hi - lo))
+    mats = (np.empty((b, nf, nf)), np.empty((b, nf, nf)), np.empty((b, n, nf)), np.empty((b, n, nf)),
+            np.empty((b, nf)), np.empty((b, nf)), np.empty((b, n)), np.empty((b, n)),
+            np.empty((b, nf)), np.empty((b, nf)))
+    tflat = table.view(np.float64).ravel()  # (levels, nodes, nodes, order + 1, re / im), a view
+    for start in range(lo, hi, b):
+        stop = min(hi, start + b)
+        _assemble_block(geometry, n, lid_on, lid_full, kks, tflat, start, stop, weight, mats)
+        _solve_block(n, kks, rhs_s, rhs_a, start, stop, weight, mats, phi_s, phi_a, h_s, h_a)
+
+
+@njit(cache=True, nogil=True)
+def _assemble_block(geometry, n, lid_on, lid_full, kks, tflat, lo, hi, weight, mats):
+    """Lid weights ``weight[lo:hi]`` and, for each wave number ``kk`` of ``kks[lo:hi]`` (row
+    ``kk - lo`` of each array of ``mats`` = rmat_s, rmat_a, pmat_s, pmat_a, u_s, u_a, up_s, up_a, v_s,
+    v_a), the even and odd influence matrices for the first ``nrow`` unknowns (n: hull only;
+    n + n_lid: with the lid), as real parts and rank-one imaginary parts: ``A = rmat + i u v^T``
+    (nrow, nrow) collocation, ``P = pmat + i up v^T`` (n, nrow) potentials.
+
+    The imaginary part of G, ``-2 pi Re exp(K w)``, is separable,
+    ``exp(K w) = exp(K (z + i y)) exp(K (zeta - i eta))``; its panel integrals over a panel and its
+    mirror are ``Re(e_P Q_j) +- Re(e_P conj Q_j)`` with ``Q_j = int_j exp(K (zeta - i eta)) dl K``:
+    ``2 Re e_P Re Q_j`` (even) and ``-2 Im e_P Im Q_j`` (odd), so ``v_s = Re Q``, ``v_a = Im Q``.
+    With the lid, the leading (n, n) blocks are the matrices of the plain method (same values).
+    (The loop over the wave numbers is in this function, not around a per-frequency one: numba
+    optimises a callee again inside each caller, which cost ~2-4 s of first-call compilation.)
     """
     (gy_, gz_, pa, alpha, alr, ali, fy, fz, fny, fnz, wre, wim, lps, lpa,
      prank_s, drank_s, prank_a, drank_a) = geometry
     nf = pa.size
     nl = nf - n
     nv = gy_.size
-    nrs = rhs_s.shape[2]
-    nra = rhs_a.shape[2]
-    # work space, reused at every wave number
     ev = np.empty(nv, dtype=np.complex128)  # exp(K (zeta - i eta)) at the vertices
     fdr = np.empty(nv)
     fdi = np.empty(nv)
     fmr = np.empty(nv)
     fmi = np.empty(nv)
-    rmat_s = np.empty((nf, nf))
-    rmat_a = np.empty((nf, nf))
-    pmat_s = np.empty((n, nf))
-    pmat_a = np.empty((n, nf))
-    u_s = np.empty(nf)
-    u_a = np.empty(nf)
-    up_s = np.empty(n)
-    up_a = np.empty(n)
-    v_s = np.empty(nf)
-    v_a = np.empty(nf)
     zero = np.zeros(nf)
     wk = np.empty((WK_ROWS, 2 * nv))  # E1 work rows (_vertex_values)
+    rm_s, rm_a, pm_s, pm_a, uu_s, uu_a, uup_s, uup_a, vv_s, vv_a = mats
+    for w in range(lo, hi):
+        kk = kks[w]
+        x = lid_weight(kk, lid_on, lid_full) if nl > 0 else 0.0
+        weight[w] = x
+        blk = w - lo
+        # one assembly for both methods: the plain system is the leading (n, n) block of the lid system
+        nrow = nf if x > 0.0 else n
+        rmat_s = rm_s[blk]
+        rmat_a = rm_a[blk]
+        pmat_s = pm_s[blk]
+        pmat_a = pm_a[blk]
+        u_s = uu_s[blk]
+        u_a = uu_a[blk]
+        up_s = uup_s[blk]
+        up_a = uup_a[blk]
+        v_s = vv_s[blk]
+        v_a = vv_a[blk]
+        ik = 1.0 / kk
+        nvu = pa[nrow - 1] + 2
+        for v in range(nvu):
+            ev[v] = math.exp(kk * gz_[v]) * complex(math.cos(kk * gy_[v]), -math.sin(kk * gy_[v]))
+        for j in range(nrow):
+            a = pa[j]
+            q = (ev[a + 1] - ev[a]) * alpha[j]
+            v_s[j] = q.real
+            v_a[j] = q.imag
+        for i in range(nrow):
+            ep = math.exp(kk * fz[i]) * complex(math.cos(kk * fy[i]), math.sin(kk * fy[i]))
+            nnr = fnz[i]
+            nni = fny[i]
+            if i < n:
+                epn = ep * complex(nnr, nni)
+                u_s[i] = -2.0 * TWO_PI * epn.real
+                u_a[i] = 2.0 * TWO_PI * epn.imag
+                up_s[i] = -2.0 * TWO_PI * ik * ep.real
+                up_a[i] = 2.0 * TWO_PI * ik * ep.imag
+            else:
+                u_s[i] = -2.0 * TWO_PI * ep.real
+                u_a[i] = 2.0 * TWO_PI * ep.imag
+            # F(K w) = exp(K w) E1(K w) + i pi sgn(Im w) exp(K w) at every vertex, direct and mirror
+            _vertex_values(kk, ep, ev[:nvu], wre[i], wim[i], tflat, fdr[:nvu], fdi[:nvu], fmr[:nvu],
+                           fmi[:nvu], wk)
+            # panel integrals over the hull panels (vertices j, j + 1) and the lid panels (j + 1, j + 2)
+            h = n + 1  # hull vertices; lid panels from vertex h
+            ve = nrow + 2  # one past the last vertex of the last unknown
+            if i < n:
+                _hull_row(fdr[:h], fdi[:h], fmr[:h], fmi[:h], alr, ali, nnr, nni, ik, lps[i], lpa[i],
+                          drank_s[i], drank_a[i], prank_s[i], prank_a[i], rmat_s[i, :n], rmat_a[i, :n],
+                          pmat_s[i, :n], pmat_a[i, :n])
+                nz = nrow - n  # the lid unknowns: no Rankine part
+                _hull_row(fdr[h:ve], fdi[h:ve], fmr[h:ve], fmi[h:ve], alr[n:], ali[n:], nnr, nni, ik,
+                          lps[i, n:], lpa[i, n:], zero[:nz], zero[:nz], zero[:nz], zero[:nz],
+                          rmat_s[i, n:nrow], rmat_a[i, n:nrow], pmat_s[i, n:nrow], pmat_a[i, n:nrow])
+            else:
+                _lid_row(fdr[:h], fdi[:h], fmr[:h], fmi[:h], alr, ali, lps[i], lpa[i], rmat_s[i, :n],
+                         rmat_a[i, :n])
+                _lid_row(fdr[h:ve], fdi[h:ve], fmr[h:ve], fmi[h:ve], alr[n:], ali[n:], lps[i, n:], lpa[i, n:],
+                         rmat_s[i, n:nrow], rmat_a[i, n:nrow])
+            if i >= n:
+                rmat_s[i, i] -= TWO_PI
+                rmat_a[i, i] -= TWO_PI
+
+
+@njit(cache=True, nogil=True)
+def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, h_a):
+    """Solve the systems that :func:`_assemble_block` left in ``mats`` for the wave numbers
+    ``kks[lo:hi]`` (plain and/or lid solution by ``weight``, even and odd) and add the potentials and
+    far-field coefficients to rows ``lo:hi`` of the outputs.
+
+    Each system ``(R + i u v^T) sigma = b``, for the port right-hand sides ``rhs`` (n, n_r) (zero on
+    the lid rows) on the leading (m, m) block, adds ``c`` (the weight of the plain or lid solution)
+    times the potentials ``(P + i up v^T) sigma`` and ``hf`` times the far-field sums ``v^T sigma``.
+    R, P, u, v, up are real: the imaginary part of the Frank matrices is the rank-one term of the
+    separable ``-2 pi i Re exp(K w)``. By Sherman-Morrison, with x = R^-1 b and y = R^-1 u (one real LU,
+    1 + 2 n_r real right-hand sides, the rows of ``xr``): ``t = v^T sigma = v^T x / (1 + i v^T y)``,
+    ``sigma = x - i y t``. Where R is near-singular (the standing-wave problem of the section has a
+    solution at this wave number) x and y t grow and cancel: if ``(|x| + |y t|) / |sigma| > GROWTH_MAX``
+    the whole complex system is factored instead, in its real form ``[[R, -S], [S, R]]`` with
+    ``S = u v^T`` (the same LU, :func:`lu_factor_real`, on 2 m unknowns: no complex LU to compile; the
+    singular values are those of the complex matrix), so the result keeps the accuracy of a direct
+    solve. Work space: ``work`` (m, m), ``piv`` (2 m,), ``xr`` (1 + 2 n_r, m), ``sig`` (n_r, 2 m) and
+    ``cwork`` (2 m, 2 m), all real.
+    """
+    rm_s, rm_a, pm_s, pm_a, uu_s, uu_a, uup_s, uup_a, vv_s, vv_a = mats
+    nf = rm_s.shape[1]
+    nrs = rhs_s.shape[2]
+    nra = rhs_a.shape[2]
     work = np.empty((nf, nf))
     cwork = np.empty((2 * nf, 2 * nf))  # the real form of the complex system (fallback)
     piv = np.empty(2 * nf, dtype=np.int64)
@@ -815,15 +725,10 @@ def frank_fast_frequencies(geometry, n, lid_on, lid_full, kks, rhs_s, rhs_a, tab
     sig_a = np.empty((nra, 2 * nf))
     for w in range(lo, hi):
         kk = kks[w]
-        x = lid_weight(kk, lid_on, lid_full) if nl > 0 else 0.0
-        weight[w] = x
+        x = weight[w]
+        blk = w - lo
         rs = rhs_s[w if rhs_s.shape[0] > 1 else 0]
         ra = rhs_a[w if rhs_a.shape[0] > 1 else 0]
-        # one assembly for both methods: the plain system is the leading (n, n) block of the lid system
-        nrow = nf if x > 0.0 else n
-        _assemble(kk, nrow, n, gy_, gz_, pa, alpha, alr, ali, fy, fz, fny, fnz, wre, wim, lps, lpa,
-                  prank_s, drank_s, prank_a, drank_a, table, ev, fdr, fdi, fmr, fmi,
-                  rmat_s, rmat_a, pmat_s, pmat_a, u_s, u_a, up_s, up_a, v_s, v_a, zero, wk)
         # far field H^+ = -2 pi i sum sigma_j (e_j +- conj e_j), e_j = Q_j / K: (-4 pi i / K) v_s^T sigma
         # (even), (4 pi / K) v_a^T sigma (odd)
         hf_s = complex(0.0, -2.0 * TWO_PI / kk)
@@ -834,10 +739,91 @@ def frank_fast_frequencies(geometry, n, lid_on, lid_full, kks, rhs_s, rhs_a, tab
             if c == 0.0:
                 continue
             even = q % 2 == 0
-            _solve_rank_one(rmat_s if even else rmat_a, u_s if even else u_a, v_s if even else v_a,
-                            pmat_s if even else pmat_a, up_s if even else up_a, rs if even else ra, m, n, c,
-                            hf_s if even else hf_a, work, piv, xr, sig_s if even else sig_a, cwork,
-                            phi_s[w] if even else phi_a[w], h_s[w] if even else h_a[w])
+            rmat = rm_s[blk] if even else rm_a[blk]
+            u = uu_s[blk] if even else uu_a[blk]
+            v = vv_s[blk] if even else vv_a[blk]
+            pmat = pm_s[blk] if even else pm_a[blk]
+            up = uup_s[blk] if even else uup_a[blk]
+            rhs = rs if even else ra
+            hf = hf_s if even else hf_a
+            sig = sig_s if even else sig_a
+            phi_out = phi_s[w] if even else phi_a[w]
+            h_out = h_s[w] if even else h_a[w]
+            nr = rhs.shape[1]
+            nb = 1 + 2 * nr
+            for i in range(m):
+                wi = work[i, :m]
+                ri = rmat[i, :m]
+                for j in range(m):
+                    wi[j] = ri[j]
+            direct = not lu_factor_real(work, m, piv)  # R exactly singular: the complex system below
+            for i in range(m):
+                xr[0, i] = u[i]
+            for r in range(nr):
+                for i in range(m):
+                    b = rhs[i, r] if i < n else 0j
+                    xr[2 * r + 1, i] = b.real
+                    xr[2 * r + 2, i] = b.imag
+            if not direct:
+                lu_solve_real(work, m, piv, xr, nb)
+            vm = v[:m]
+            y = xr[0, :m]
+            vy = _dot(vm, y)
+            ymax = 0.0
+            for j in range(m):
+                ymax = max(ymax, abs(y[j]))
+            for r in range(nr if not direct else 0):
+                xa = xr[2 * r + 1, :m]
+                xb = xr[2 * r + 2, :m]
+                t = complex(_dot(vm, xa), _dot(vm, xb)) / complex(1.0, vy)
+                # sigma = x - i y t, in place of x (real part in xa, imaginary part in xb)
+                xmax = 0.0
+                smax = 0.0
+                for j in range(m):
+                    sr = xa[j] + y[j] * t.imag
+                    si = xb[j] - y[j] * t.real
+                    xmax = max(xmax, abs(xa[j]) + abs(xb[j]))
+                    smax = max(smax, abs(sr) + abs(si))
+                    xa[j] = sr
+                    xb[j] = si
+                if xmax + ymax * (abs(t.real) + abs(t.imag)) > GROWTH_MAX * smax:
+                    direct = True
+            if direct:  # the complex system R + i u v^T as a whole, real form [[R, -S], [S, R]], S = u v^T
+                m2 = 2 * m
+                for i in range(m):
+                    ui = u[i]
+                    wa = cwork[i, :m2]
+                    wb = cwork[m + i, :m2]
+                    ri = rmat[i, :m]
+                    for j in range(m):
+                        s_ = ui * v[j]
+                        wa[j] = ri[j]
+                        wa[m + j] = -s_
+                        wb[j] = s_
+                        wb[m + j] = ri[j]
+                singular = not lu_factor_real(cwork, m2, piv)
+                if singular:
+                    raise ZeroDivisionError("singular Frank system")
+                for r in range(nr):
+                    xs = sig[r, :m2]
+                    for i in range(m):
+                        b = rhs[i, r] if i < n else 0j
+                        xs[i] = b.real
+                        xs[m + i] = b.imag
+                lu_solve_real(cwork, m2, piv, sig, nr)
+                for r in range(nr):
+                    for j in range(m):
+                        xr[2 * r + 1, j] = sig[r, j]
+                        xr[2 * r + 2, j] = sig[r, m + j]
+            for r in range(nr):
+                sa = xr[2 * r + 1, :m]
+                sb = xr[2 * r + 2, :m]
+                t = complex(_dot(vm, sa), _dot(vm, sb))
+                h_out[r] += c * (hf * t)
+                for i in range(n):
+                    pi_ = pmat[i, :m]
+                    phi_out[i, r] += c * complex(_dot(pi_, sa) - up[i] * t.imag,
+                                                 _dot(pi_, sb) + up[i] * t.real)
 
 
 def frank_fast_kernel(vy, vz, curv, lid_y, lid_on, lid_full, kks, rhs_s, rhs_a, table):

@@ -375,14 +375,38 @@ def expe1_table() -> np.ndarray:
 
 
 @njit(cache=True)
+def expe1_left_off_table(x, y):
+    """exp(W) E1(W) at ``W = -x + i y`` with x >= 0, y >= 0, W != 0, where :func:`expe1_fast` has no
+    table level (the left half-plane part of :func:`_expe1_off_table`, on its own so that a kernel that
+    only meets Re W <= 0 compiles no more than this): max(x, y) >= 2^(FAST_LEVEL_MAX + 1) by the
+    asymptotic series (8 terms), smaller |W| (max(x, y) < 2^FAST_LEVEL_MIN) by the power series of E1
+    (8 terms reach 1e-26 there)."""
+    z = complex(-x, y)
+    m = x if x > y else y
+    if m >= math.ldexp(1.0, FAST_LEVEL_MAX + 1):
+        u = 1.0 / z
+        g = 1.0 - 7.0 * u
+        for n in range(6, 0, -1):
+            g = 1.0 - n * u * g
+        return u * g
+    term = -z  # (-z)^n / n!
+    acc = term
+    for n in range(2, 9):
+        term = term * (-z) / n
+        acc += term / n
+    e = math.exp(-x)
+    return complex(e * math.cos(y), e * math.sin(y)) * (
+        -EULER_GAMMA - complex(math.log(math.hypot(x, y)), math.atan2(y, -x)) - acc)
+
+
+@njit(cache=True)
 def _expe1_off_table(w):
     """exp(W) E1(W) where :func:`expe1_fast` has no table level, in one function of real math calls
     (it is compiled, and optimised again, inside every kernel that calls :func:`expe1_fast`; calling
     :func:`expe1` here cost ~1 s of a first run for points those kernels rarely or never reach):
 
-    * max(-Re W, |Im W|) >= 2^(FAST_LEVEL_MAX + 1): asymptotic series, 8 terms;
-    * |W| small (max(-Re W, |Im W|) < 2^FAST_LEVEL_MIN) or Re W > 0 with |W| + Re W < 14: the power
-      series of E1 (as :func:`expe1`; 8 terms reach 1e-26 for the small |W|, 80 up to |W| = 14);
+    * Re W <= 0: :func:`expe1_left_off_table` (asymptotic series for large, power series for small |W|);
+    * Re W > 0 with |W| + Re W < 14: the power series of E1 (as :func:`expe1`; 80 terms up to |W| = 14);
     * Re W > 0 beyond: the continued fraction of :func:`_expe1_cfrac` (it converges there).
     """
     x = -w.real
@@ -390,22 +414,16 @@ def _expe1_off_table(w):
     lower = y < 0.0
     if lower:
         y = -y
-    m = x if x > y else y
     r = math.hypot(x, y)
     if r == 0.0:
         return complex(np.inf, 0.0)
     z = complex(-x, y)
-    if x >= 0.0 and m >= math.ldexp(1.0, FAST_LEVEL_MAX + 1):
-        u = 1.0 / z
-        g = 1.0 - 7.0 * u
-        for n in range(6, 0, -1):
-            g = 1.0 - n * u * g
-        g = u * g
-    elif x >= 0.0 or r - x < 14.0:
-        terms = 8 if x >= 0.0 else 80
+    if x >= 0.0:
+        g = expe1_left_off_table(x, y)
+    elif r - x < 14.0:
         term = -z  # (-z)^n / n!
         acc = term
-        for n in range(2, terms + 1):
+        for n in range(2, 81):
             term = term * (-z) / n
             acc += term / n
         e = math.exp(-x)
