@@ -53,7 +53,7 @@ NEAR_ARC = 4.0
 ARC_MAX_TURN = 0.2
 
 
-@njit(cache=True)
+@njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def arc_correction(py, pz, ay, az, by, bz, kappa, sy, sz):
     """``int ln|P - Q| dl`` over the circular arc through A and B (curvature ``kappa``, bulging along
     the panel normal ``(dz, -dy) / L``) minus the same over the chord, and its P-gradient; the panel
@@ -113,7 +113,7 @@ def arc_correction(py, pz, ay, az, by, bz, kappa, sy, sz):
     return v, gy, gz
 
 
-@njit(cache=True)
+@njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def _field_point(vy, vz, i, curv_i, arc):
     """Field point (on the arc: the chord mid-point moved out by the sagitta kappa L^2 / 8) and unit
     normal (ny, nz) of port panel ``i``."""
@@ -128,7 +128,7 @@ def _field_point(vy, vz, i, curv_i, arc):
     return py + sag * ny, pz + sag * nz, ny, nz
 
 
-@njit(cache=True)
+@njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def _four_images(py, pz, ay, az, by, bz, is_self, curv_j, arc):
     """Potential and gradient (v, gy, gz) at (py, pz) of the source segment (a, b) and of its images in
     z = 0 (2), in y = 0 (3) and in both (4), as 12 numbers ``v1, g1y, g1z, ..., v4, g4y, g4z``; with
@@ -241,7 +241,7 @@ def _float_bits(typingctx, x):
     return sig, codegen
 
 
-@njit(cache=True, fastmath=True)
+@njit(cache=True, fastmath=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def lu_factor_real(a, m, piv):
     """In-place LU factorisation with partial pivoting of the leading (m, m) block of the real ``a``
     (row interchanges as LAPACK's dgetrf, ``piv[k]`` the row swapped with row k; ``fastmath``:
@@ -277,7 +277,7 @@ def lu_factor_real(a, m, piv):
     return True
 
 
-@njit(cache=True, fastmath=True)
+@njit(cache=True, fastmath=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def lu_solve_real(a, m, piv, b, nb):
     """Solve in place ``A x_r = b[r, :m]`` for r < nb (rows of ``b``: one right-hand side each) with the
     factors of :func:`lu_factor_real`. A zero right-hand side (the imaginary part of a real normal
@@ -315,7 +315,7 @@ def lu_solve_real(a, m, piv, b, nb):
 GROWTH_MAX = 100.0
 
 
-@njit(cache=True, fastmath={"contract", "reassoc"})
+@njit(cache=True, fastmath={"contract", "reassoc"}, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def _dot(a, b):
     """``sum a[j] b[j]`` over ``a.size`` (real; reassociated: a vectorised reduction, round-off level)."""
     acc = 0.0
@@ -338,7 +338,7 @@ _WK_G = _NODE_FLOATS + 3
 WK_ROWS = _NODE_FLOATS + 5
 
 
-@njit(cache=True, fastmath={"contract"})
+@njit(cache=True, fastmath={"contract"}, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def _vertex_values(kk, ep, ev, wre, wim, tflat, fdr, fdi, fmr, fmi, wk):
     """F(K w) = exp(K w) E1(K w) + i pi sgn(Im w) exp(K w) (real and imaginary parts; sgn(0) = +1) at
     the first ``nv = fdr.size`` vertices for one field point, direct (``wre[:nv] + i wim[:nv]``) and
@@ -454,7 +454,7 @@ def _vertex_values(kk, ep, ev, wre, wim, tflat, fdr, fdi, fmr, fmi, wk):
                 fi[v] = gi + sg * e.real
 
 
-@njit(cache=True)
+@njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def _panel_sums(fdr, fdi, fmr, fmi, j, ar, ai):
     """Even and odd sums (real, imaginary parts) of the panel integrals ``dF alpha`` (direct) and
     ``dF conj(alpha)`` (mirror) of the panel with vertices j, j + 1 of the vertex values F."""
@@ -469,7 +469,7 @@ def _panel_sums(fdr, fdi, fmr, fmi, j, ar, ai):
     return qdr + qmr, qdi + qmi, qdr - qmr, qdi - qmi
 
 
-@njit(cache=True)
+@njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def _hull_row(fdr, fdi, fmr, fmi, alr, ali, nnr, nni, ik, lps, lpa, dr_s, dr_a, pr_s, pr_a, rs, ra, ps, pa):
     """A hull row (field point with normal ``nnr + i nni = n_z + i n_y``) for the ``rs.size`` panels
     of the vertex values F (panel j: vertices j, j + 1): normal derivative ``-2 Re((n_z + i n_y) q)``
@@ -483,7 +483,7 @@ def _hull_row(fdr, fdi, fmr, fmi, alr, ali, nnr, nni, ik, lps, lpa, dr_s, dr_a, 
         pa[j] = (lpa[j] - 2.0 * qar) * ik + pr_a[j]
 
 
-@njit(cache=True)
+@njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def _lid_row(fdr, fdi, fmr, fmi, alr, ali, lps, lpa, rs, ra):
     """Row of an interior rigid-lid point: phi_z(z = 0-) = K phi - 2 pi mu = 0 at the lid mid-point
     (without the -2 pi of the diagonal), K phi = log terms - 2 Re q (as :func:`_hull_row`)."""

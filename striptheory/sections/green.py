@@ -374,7 +374,7 @@ def expe1_table() -> np.ndarray:
     return _TABLE_CACHE[0]
 
 
-@njit(cache=True)
+@njit(cache=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def expe1_left_off_table(x, y):
     """exp(W) E1(W) at ``W = -x + i y`` with x >= 0, y >= 0, W != 0, where :func:`expe1_fast` has no
     table level (the left half-plane part of :func:`_expe1_off_table`, on its own so that a kernel that
