@@ -330,127 +330,118 @@ _NODES = 2 * FAST_CELLS + 1
 _NODE_FLOATS = 2 * (FAST_ORDER + 1)
 
 
-#: Rows of the work array of :func:`_vertex_values`: the FAST_ORDER + 1 complex Taylor coefficients of
-#: each point (gathered from the table), the offsets u (re, im), the reflection sign, the result (re, im).
-_WK_U = _NODE_FLOATS
-_WK_SIGN = _NODE_FLOATS + 2
-_WK_G = _NODE_FLOATS + 3
-WK_ROWS = _NODE_FLOATS + 5
+@njit(cache=True, fastmath={"contract"}, no_cpython_wrapper=True, no_cfunc_wrapper=True)
+def _estrin(c, ur, ui):
+    """``c0 + c1 u + ... + c6 u^6`` (complex c_n as float pairs in ``c``, u = ur + i ui) by Estrin's
+    scheme ``(c0 + c1 u) + u^2 (c2 + c3 u) + u^4 (c4 + c5 u + c6 u^2)``, in real arithmetic."""
+    u2r = ur * ur - ui * ui
+    u2i = 2.0 * ur * ui
+    u4r = u2r * u2r - u2i * u2i
+    u4i = 2.0 * u2r * u2i
+    p0r = c[0] + c[2] * ur - c[3] * ui
+    p0i = c[1] + c[2] * ui + c[3] * ur
+    p1r = c[4] + c[6] * ur - c[7] * ui
+    p1i = c[5] + c[6] * ui + c[7] * ur
+    p2r = c[8] + c[10] * ur - c[11] * ui + c[12] * u2r - c[13] * u2i
+    p2i = c[9] + c[10] * ui + c[11] * ur + c[12] * u2i + c[13] * u2r
+    gr = p0r + (u2r * p1r - u2i * p1i) + (u4r * p2r - u4i * p2i)
+    gi = p0i + (u2r * p1i + u2i * p1r) + (u4r * p2i + u4i * p2r)
+    return gr, gi
+
+
+@njit(cache=True, fastmath={"contract"}, no_cpython_wrapper=True, no_cfunc_wrapper=True)
+def _expe1_pair(x1, y1, x2, y2, tflat):
+    """exp(W) E1(W) (real and imaginary parts) at the two points ``W = -x + i y`` on the table: the table
+    path of :func:`striptheory.sections.green.expe1_fast` in real arithmetic on the flat float view
+    ``tflat`` of the node table, with
+    fused multiply-adds (``contract``: one rounding less per product, nothing else), two at a time
+    (the same code twice side by side, which LLVM packs into vector instructions). Returns
+    ``(on_table, g1r, g1i, g2r, g2i)``; ``on_table`` False if either point is off the table (x < 0,
+    max(x, |y|) out of the levels): the caller evaluates those apart (a call to the general function
+    here would keep LLVM from optimising the loop around it)."""
+    lo1 = y1 < 0.0
+    lo2 = y2 < 0.0
+    ya1 = -y1 if lo1 else y1
+    ya2 = -y2 if lo2 else y2
+    m1 = x1 if x1 > ya1 else ya1
+    m2 = x2 if x2 > ya2 else ya2
+    lev1 = ((_float_bits(m1) >> 52) & 0x7FF) - 1023 - FAST_LEVEL_MIN  # floor(log2 m) - FAST_LEVEL_MIN
+    lev2 = ((_float_bits(m2) >> 52) & 0x7FF) - 1023 - FAST_LEVEL_MIN
+    top = FAST_LEVEL_MAX - FAST_LEVEL_MIN
+    if x1 < 0.0 or x2 < 0.0 or lev1 < 0 or lev2 < 0 or lev1 > top or lev2 > top:
+        return False, 0.0, 0.0, 0.0, 0.0
+    sc1 = _LEVEL_SCALE[lev1]
+    sc2 = _LEVEL_SCALE[lev2]
+    sx1 = x1 * sc1
+    sy1 = ya1 * sc1
+    sx2 = x2 * sc2
+    sy2 = ya2 * sc2
+    ix1 = int(sx1 + 0.5)
+    iy1 = int(sy1 + 0.5)
+    ix2 = int(sx2 + 0.5)
+    iy2 = int(sy2 + 0.5)
+    g1r, g1i = _estrin(tflat[((lev1 * _NODES + iy1) * _NODES + ix1) * _NODE_FLOATS:], ix1 - sx1, sy1 - iy1)
+    g2r, g2i = _estrin(tflat[((lev2 * _NODES + iy2) * _NODES + ix2) * _NODE_FLOATS:], ix2 - sx2, sy2 - iy2)
+    return True, g1r, (-g1i if lo1 else g1i), g2r, (-g2i if lo2 else g2i)
+
+
+#: Rows of the work array of :func:`_vertex_values` (unused by the pair version)
+WK_ROWS = 1
 
 
 @njit(cache=True, fastmath={"contract"}, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def _vertex_values(kk, ep, ev, wre, wim, tflat, fdr, fdi, fmr, fmi, wk):
     """F(K w) = exp(K w) E1(K w) + i pi sgn(Im w) exp(K w) (real and imaginary parts; sgn(0) = +1) at
     the first ``nv = fdr.size`` vertices for one field point, direct (``wre[:nv] + i wim[:nv]``) and
-    mirror (``wre[h:h + nv] + i wim[h:h + nv]``, h = wre.size / 2: the rows of the pair data hold all
-    the vertices); ``exp(K w) = ep ev`` (direct) and ``ep conj(ev)`` (mirror).
-
-    exp(W) E1(W) is the table path of :func:`striptheory.sections.green.expe1_fast` in real arithmetic
-    (the same table and degree-6 Taylor polynomials, Estrin's scheme, fused multiply-adds), in three
-    loops over the 2 nv points: the node of each point and its offset, with the node's coefficients
-    gathered into the rows of ``wk`` (WK_ROWS, 2 nv) (scalar loads), the polynomials over those rows
-    (a loop without branches or indirect loads, which LLVM vectorises: four points per instruction),
-    and F. The few values off the table (tiny or huge |K w|) are evaluated in a second pass by
+    mirror (``wre[h:h + nv] + i wim[h:h + nv]``, h = wre.size / 2); ``exp(K w) = ep ev`` (direct) and
+    ``ep conj(ev)`` (mirror). The direct and mirror values side by side (:func:`_expe1_pair`); the few
+    values off the table (tiny or huge |K w|) in a second pass by
     :func:`striptheory.sections.green.expe1_left_off_table` (Re W <= 0 here: the rest of the general
     :func:`~striptheory.sections.green.expe1_fast`, the continued fraction above all, would only add
     compilation time)."""
     epr = ep.real
     epi = ep.imag
     nv = fdr.size
-    n2 = 2 * nv
-    skip = wre.size // 2 - nv  # the mirror values of vertex v at h + v = q + skip for q >= nv
-    top = FAST_LEVEL_MAX - FAST_LEVEL_MIN
+    h = wre.size // 2
     off = False
-    for q in range(n2):
-        qs = q if q < nv else q + skip
-        x = -kk * wre[qs]
-        y = kk * wim[qs]
-        ya = abs(y)
-        m = x if x > ya else ya
-        lev = ((_float_bits(m) >> 52) & 0x7FF) - 1023 - FAST_LEVEL_MIN  # floor(log2 m) - FAST_LEVEL_MIN
-        if x < 0.0 or lev < 0 or lev > top:
-            off = True
-            for k in range(_NODE_FLOATS):
-                wk[k, q] = 0.0
-            wk[_WK_U, q] = math.nan
-            wk[_WK_U + 1, q] = 0.0
-            wk[_WK_SIGN, q] = 1.0
-            continue
-        sc = _LEVEL_SCALE[lev]
-        sx = x * sc
-        sy = ya * sc
-        ix = int(sx + 0.5)
-        iy = int(sy + 0.5)
-        base = ((lev * _NODES + iy) * _NODES + ix) * _NODE_FLOATS
-        for k in range(_NODE_FLOATS):
-            wk[k, q] = tflat[base + k]
-        wk[_WK_U, q] = ix - sx
-        wk[_WK_U + 1, q] = sy - iy
-        wk[_WK_SIGN, q] = -1.0 if y < 0.0 else 1.0
-    c0r = wk[0, :n2]
-    c0i = wk[1, :n2]
-    c1r = wk[2, :n2]
-    c1i = wk[3, :n2]
-    c2r = wk[4, :n2]
-    c2i = wk[5, :n2]
-    c3r = wk[6, :n2]
-    c3i = wk[7, :n2]
-    c4r = wk[8, :n2]
-    c4i = wk[9, :n2]
-    c5r = wk[10, :n2]
-    c5i = wk[11, :n2]
-    c6r = wk[12, :n2]
-    c6i = wk[13, :n2]
-    uur = wk[_WK_U, :n2]
-    uui = wk[_WK_U + 1, :n2]
-    sgn = wk[_WK_SIGN, :n2]
-    gre = wk[_WK_G, :n2]
-    gim = wk[_WK_G + 1, :n2]
-    for q in range(n2):  # Estrin's scheme, as _estrin
-        ur = uur[q]
-        ui = uui[q]
-        u2r = ur * ur - ui * ui
-        u2i = 2.0 * ur * ui
-        u4r = u2r * u2r - u2i * u2i
-        u4i = 2.0 * u2r * u2i
-        p0r = c0r[q] + c1r[q] * ur - c1i[q] * ui
-        p0i = c0i[q] + c1r[q] * ui + c1i[q] * ur
-        p1r = c2r[q] + c3r[q] * ur - c3i[q] * ui
-        p1i = c2i[q] + c3r[q] * ui + c3i[q] * ur
-        p2r = c4r[q] + c5r[q] * ur - c5i[q] * ui + c6r[q] * u2r - c6i[q] * u2i
-        p2i = c4i[q] + c5r[q] * ui + c5i[q] * ur + c6r[q] * u2i + c6i[q] * u2r
-        gre[q] = p0r + (u2r * p1r - u2i * p1i) + (u4r * p2r - u4i * p2i)
-        gim[q] = sgn[q] * (p0i + (u2r * p1i + u2i * p1r) + (u4r * p2i + u4i * p2r))
-    wdi = wim[:nv]
-    wmi = wim[nv + skip:n2 + skip]
-    gdr = gre[:nv]
-    gdi = gim[:nv]
-    gmr = gre[nv:n2]
-    gmi = gim[nv:n2]
     for v in range(nv):
+        wdr = wre[v]
+        wdi = wim[v]
+        wmr = wre[h + v]
+        wmi = wim[h + v]
+        ok, gr, gi, hr, hi = _expe1_pair(-kk * wdr, kk * wdi, -kk * wmr, kk * wmi, tflat)
+        if not ok:
+            off = True
+            gr = math.nan
+            hr = math.nan
         evr = ev[v].real
         evi = ev[v].imag
-        sd = math.pi if wdi[v] >= 0.0 else -math.pi
-        sm = math.pi if wmi[v] >= 0.0 else -math.pi
-        fdr[v] = gdr[v] - sd * (epr * evi + epi * evr)
-        fdi[v] = gdi[v] + sd * (epr * evr - epi * evi)
-        fmr[v] = gmr[v] - sm * (epi * evr - epr * evi)
-        fmi[v] = gmi[v] + sm * (epr * evr + epi * evi)
-    if off:  # one call site (compile time), direct (q < nv) and mirror
-        for q in range(n2):
-            mirror = q >= nv
-            v = q - nv if mirror else q
+        sd = math.pi if wdi >= 0.0 else -math.pi
+        sm = math.pi if wmi >= 0.0 else -math.pi
+        fdr[v] = gr - sd * (epr * evi + epi * evr)
+        fdi[v] = gi + sd * (epr * evr - epi * evi)
+        fmr[v] = hr - sm * (epi * evr - epr * evi)
+        fmi[v] = hi + sm * (epr * evr + epi * evi)
+    if off:  # one call site (compile time), direct (q even) and mirror (odd)
+        for q in range(2 * nv):
+            v = q >> 1
+            mirror = (q & 1) == 1
             fr = fmr if mirror else fdr
             fi = fmi if mirror else fdi
             if fr[v] != fr[v]:
-                qs = q + skip if mirror else q
+                qs = h + v if mirror else v
                 e = ep * (ev[v].conjugate() if mirror else ev[v])
+                xq = -kk * wre[qs]
                 y = kk * wim[qs]
-                # Re W <= 0 (the setup checks it); W = 0 (a field point on a vertex) cannot occur
-                g = expe1_left_off_table(-kk * wre[qs], abs(y))
-                gi = -g.imag if y < 0.0 else g.imag
+                # the pair was off the table if either point was: this one may be on it
+                ok, gr, gi, _, _ = _expe1_pair(xq, y, xq, y, tflat)
+                if not ok:
+                    # Re W <= 0 (the setup checks it); W = 0 (a field point on a vertex) cannot occur
+                    g = expe1_left_off_table(xq, abs(y))
+                    gr = g.real
+                    gi = -g.imag if y < 0.0 else g.imag
                 sg = math.pi if wim[qs] >= 0.0 else -math.pi
-                fr[v] = g.real - sg * e.imag
+                fr[v] = gr - sg * e.imag
                 fi[v] = gi + sg * e.real
 
 
