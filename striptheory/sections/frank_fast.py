@@ -385,12 +385,8 @@ def _expe1_pair(x1, y1, x2, y2, tflat):
     return True, g1r, (-g1i if lo1 else g1i), g2r, (-g2i if lo2 else g2i)
 
 
-#: Rows of the work array of :func:`_vertex_values` (unused by the pair version)
-WK_ROWS = 1
-
-
 @njit(cache=True, fastmath={"contract"}, no_cpython_wrapper=True, no_cfunc_wrapper=True)
-def _vertex_values(kk, ep, ev, wre, wim, tflat, fdr, fdi, fmr, fmi, wk):
+def _vertex_values(kk, ep, ev, wre, wim, tflat, fdr, fdi, fmr, fmi):
     """F(K w) = exp(K w) E1(K w) + i pi sgn(Im w) exp(K w) (real and imaginary parts; sgn(0) = +1) at
     the first ``nv = fdr.size`` vertices for one field point, direct (``wre[:nv] + i wim[:nv]``) and
     mirror (``wre[h:h + nv] + i wim[h:h + nv]``, h = wre.size / 2); ``exp(K w) = ep ev`` (direct) and
@@ -619,7 +615,6 @@ def _assemble_block(geometry, n, lid_on, lid_full, kks, tflat, lo, hi, weight, m
     fmr = np.empty(nv)
     fmi = np.empty(nv)
     zero = np.zeros(nf)
-    wk = np.empty((WK_ROWS, 2 * nv))  # E1 work rows (_vertex_values)
     rm_s, rm_a, pm_s, pm_a, uu_s, uu_a, uup_s, uup_a, vv_s, vv_a = mats
     for w in range(lo, hi):
         kk = kks[w]
@@ -662,7 +657,7 @@ def _assemble_block(geometry, n, lid_on, lid_full, kks, tflat, lo, hi, weight, m
                 u_a[i] = 2.0 * TWO_PI * ep.imag
             # F(K w) = exp(K w) E1(K w) + i pi sgn(Im w) exp(K w) at every vertex, direct and mirror
             _vertex_values(kk, ep, ev[:nvu], wre[i], wim[i], tflat, fdr[:nvu], fdi[:nvu], fmr[:nvu],
-                           fmi[:nvu], wk)
+                           fmi[:nvu])
             # panel integrals over the hull panels (vertices j, j + 1) and the lid panels (j + 1, j + 2)
             h = n + 1  # hull vertices; lid panels from vertex h
             ve = nrow + 2  # one past the last vertex of the last unknown
