@@ -1,13 +1,15 @@
 """Irregular seas in the linear time domain (issue 12): standard deviations against the spectral
 prediction, drift of the unrestrained modes, and long runs at every speed and heading.
 
-Run: ``python -m validation.timedomain_irregular [--quick] [--long-hours H] [--hulls a,b]`` (prints tables).
+Run: ``python -m validation.timedomain_irregular [--quick] [--long-hours H] [--hulls a,b] [--std-hulls a,b]
+[--froude 0,0.2,0.3]`` (prints tables).
 
 1. **Standard deviations.** Series 60 CB 0.60, JONSWAP Hs 3 m, Tp 9 s, gamma 3.3 (the README's sea),
    200 components, 1 h, dt 0.05 s, both memory forms, long-crested at 180, 135 and 90 deg and
-   short-crested (cos-2s, s = 10) about 135 deg, Fn 0 (and Fn 0.2 head/bow, STF form with heading
-   keeping, the slowest of 120, 60, 30 s the system check accepts). Prediction: the variance of the
-   *realised* components, ``sum_k a_k^2 |X(w_k, beta_k)|^2 / 2``,
+   short-crested (cos-2s, s = 10) about 135 deg, Fn 0 (and Fn 0.2, 0.3 in head, bow and short-crested
+   bow seas, STF form with ``heading_keeping="auto"``: the filtered autopilot, else the slowest of
+   120, 60, 30 s the system check accepts); ``--std-hulls`` adds the S-175 (same sea). Prediction:
+   the variance of the *realised* components, ``sum_k a_k^2 |X(w_k, beta_k)|^2 / 2``,
    ``X`` the frequency-domain solution of the dataset's own coefficients with the run's viscous roll
    damping (``timedomain_raos.frequency_domain_response``; equal to the dataset RAO where that damping is
    the dataset's), so that the comparison is not blurred by the sampling scatter of one realisation
@@ -99,17 +101,30 @@ def _hk_label(out) -> str:
     return str(a.get("heading_keeping", "off"))
 
 
-def std_table(duration=3600.0, methods=("statespace", "convolution"), froude=(0.0, 0.2)):
-    hull = load_hull(hull_path("series60_cb060"))
-    print(f"\n## Standard deviations, Series 60, JONSWAP Hs {HS} m Tp {TP} s, {duration:.0f} s, "
+#: seas of the standard-deviation table: (heading, spreading s or None) at Fn 0 and at speed
+STD_SEAS_ZERO_SPEED = ((180.0, None), (135.0, None), (90.0, None), (135.0, 10.0))
+STD_SEAS_SPEED = ((180.0, None), (135.0, None), (135.0, 10.0))
+
+
+def std_table(duration=3600.0, methods=("statespace", "convolution"), froude=(0.0, 0.2, 0.3),
+              hulls=("series60_cb060",)):
+    worst = 0.0
+    for name in hulls:
+        worst = max(worst, _std_table_hull(name, duration, methods, froude))
+    print(f"\nlargest |std / prediction - 1| of heave, roll, pitch: {100 * worst:.2f} % (criterion 3 %)")
+    return worst
+
+
+def _std_table_hull(name, duration, methods, froude):
+    hull = load_hull(hull_path(name))
+    print(f"\n## Standard deviations, {name}, JONSWAP Hs {HS} m Tp {TP} s, {duration:.0f} s, "
           "200 components")
     print("| Fn | sea | method | " + " | ".join(f"{d} td/pred (spectral)" for d in ("Heave", "Roll", "Pitch"))
           + " | drift Su/Sw/Ya (trend over the window / std) | window |")
     print("|---|---|---|---|---|---|---|---|")
     worst = 0.0
     for fn in froude:
-        seas = [(180.0, None), (135.0, None), (90.0, None), (135.0, 10.0)] if fn == 0 else [(180.0, None),
-                                                                                            (135.0, None)]
+        seas = STD_SEAS_ZERO_SPEED if fn == 0 else STD_SEAS_SPEED
         ds, model, u = _dataset(hull, fn, [0.0, 45.0, 90.0, 135.0, 180.0])
         for heading, spreading in seas:
             waves = _waves(ds, heading, spreading)
@@ -155,7 +170,6 @@ def std_table(duration=3600.0, methods=("statespace", "convolution"), froude=(0.
                 sea = f"{heading:g}" + (f" s={spreading:g}" if spreading else "")
                 print(f"| {fn:g} | {sea} | {method}{hk} | " + " | ".join(cells) + f" | {'/'.join(drift)} | "
                       f"{start:.0f}-{duration:.0f} s, cpu {time.process_time() - t0:.0f} s |", flush=True)
-    print(f"\nlargest |std / prediction - 1| of heave, roll, pitch: {100 * worst:.2f} % (criterion 3 %)")
     return worst
 
 
@@ -208,13 +222,16 @@ def main(argv=None):
     ap.add_argument("--quick", action="store_true", help="600 s statistics, state space only, Fn 0")
     ap.add_argument("--long-hours", type=float, default=3.0, help="length of the long runs [h]; 0: skip")
     ap.add_argument("--hulls", default="series60_cb060,s175", help="hulls of the long runs")
+    ap.add_argument("--std-hulls", default="series60_cb060", help="hulls of the standard-deviation table")
+    ap.add_argument("--froude", default="0,0.2,0.3", help="Froude numbers of the standard-deviation table")
     ap.add_argument("--skip-std", action="store_true")
     args = ap.parse_args(argv)
     if not args.skip_std:
         if args.quick:
             std_table(600.0, ("statespace",), (0.0,))
         else:
-            std_table()
+            std_table(froude=tuple(float(f) for f in args.froude.split(",")),
+                      hulls=tuple(args.std_hulls.split(",")))
     if args.long_hours > 0:
         long_table(args.long_hours, tuple(args.hulls.split(",")))
 

@@ -556,7 +556,7 @@ def simulate(model: CumminsModel | xr.Dataset, waves: WaveComponents, duration: 
              extra_force: Callable[[float, np.ndarray, np.ndarray], np.ndarray] | None = None,
              ramp_time: float | None = None, kernel_duration: float = 40.0,
              statespace: RadiationStateSpace | None = None,
-             ss_tol: float = 0.03, ss_max_order: int = 10, output_every: int = 1,
+             ss_tol: float = 0.005, ss_max_order: int = 10, output_every: int = 1,
              motion_limit=None, speed_form: str | None = None,
              added_mass_inf: str | None = None, heading_keeping: float | str | None = "auto",
              heading_keeping_damping: float = 0.7, speed_keeping: float | str | None = "auto") -> xr.Dataset:

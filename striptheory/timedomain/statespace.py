@@ -33,8 +33,9 @@ import numpy as np
 
 from striptheory.errors import InputError
 
-__all__ = ["PairFit", "RadiationStateSpace", "enforce_passivity", "fit_radiation_statespace", "fit_siso",
-           "hamiltonian_crossings", "passivity_check", "passivity_margin", "passivity_warning"]
+__all__ = ["STATESPACE_TOL", "PairFit", "RadiationStateSpace", "enforce_passivity",
+           "fit_radiation_statespace", "fit_siso", "hamiltonian_crossings", "passivity_check",
+           "passivity_margin", "passivity_warning"]
 
 
 @dataclass(frozen=True)
@@ -385,6 +386,17 @@ def _low_frequency_continuation(omega, added_mass, damping, w_low):
     return a_low, b_low
 
 
+#: default relative error target per entry of :func:`fit_radiation_statespace` (and of ``simulate``'s
+#: ``ss_tol``). 3 % (the first default) let the S-175's sway-roll and sway-yaw couplings stop at 2.5 %
+#: and 1.4 % (orders 4 and 3): the fitted system's beam-sea yaw was then 11 % and roll 2.7 % off the
+#: RAO (frequency-domain response of the fit; the time domain gave the same). The motions of the
+#: coupled system are far more sensitive to a coupling's error than the entry's own norm says (a small
+#: yaw response is a near-cancellation of sway-driven and wave-driven yaw), so every entry is fitted
+#: to 0.5 %: worst beam-sea error 1.1 % (S-175) and 0.9 % (Series 60), orders up to 8, 61 and 85
+#: states instead of 48 and 60 (docs/timedomain.md, "State-space radiation")
+STATESPACE_TOL = 0.005
+
+
 #: least-squares weight of the continued points below the grid (fit_radiation_statespace), relative to 1
 #: for the data: they keep the fit from turning active below the grid without being followed exactly
 #: (the continuation is a guess; with weight 1 the Series 60 heave fit missed its own data by 3 % on
@@ -394,7 +406,7 @@ LOW_FREQUENCY_WEIGHT = 0.1
 
 
 def fit_radiation_statespace(omega, added_mass, damping, added_mass_inf, damping_inf=None, *,
-                             tol: float = 0.03, max_order: int = 10, threshold: float = 1e-3,
+                             tol: float = STATESPACE_TOL, max_order: int = 10, threshold: float = 1e-3,
                              zero_at_origin: bool | None = None,
                              enforce_passive: bool = True,
                              low_frequency_points: int = 6,
@@ -406,7 +418,8 @@ def fit_radiation_statespace(omega, added_mass, damping, added_mass_inf, damping
     omega : (n,) encounter frequencies [rad/s].
     added_mass, damping : (n, 6, 6) A(w) and B(w).
     added_mass_inf, damping_inf : (6, 6) A(inf) and B(inf) (B(inf) = 0 by default).
-    tol : target relative error per entry (``||K_fit - K|| / ||K||`` on the grid).
+    tol : target relative error per entry (``||K_fit - K|| / ||K||`` on the grid; default
+        :data:`STATESPACE_TOL`, 0.5 %).
     max_order : largest order tried per entry.
     threshold : entries with ``max |K_ij| < threshold * sqrt(max|K_ii| max|K_jj|)`` are left out
         (structural zeros, e.g. the sway-heave coupling of a symmetric ship).
