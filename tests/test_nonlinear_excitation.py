@@ -118,7 +118,10 @@ def test_radiation_read_by_dimension_names_and_damping_inf(wigley):
     assert np.abs(b_inf).max() > 0  # at speed B_inf != 0 (e.g. B35 -> -U A33_inf)
     np.testing.assert_allclose(m1.b_inf, b_inf, rtol=0, atol=1e-12 * np.abs(b_inf).max())
     a_inf = rad["added_mass_inf"].transpose("influenced_dof", "radiating_dof").values
-    mass = m1.m_lin - a_inf
+    # the kernel of B(w) alone keeps the stored A(inf) (the default kernel fits its own to A(w) and B(w))
+    m0 = build_nonlinear_model(h, load, radiation=rad, kernel_form="damping", **kw)
+    np.testing.assert_allclose(m0.b_inf, b_inf, rtol=0, atol=1e-12 * np.abs(b_inf).max())
+    mass = m0.m_lin - a_inf
     np.testing.assert_allclose(mass, mass.T, atol=1e-9 * np.abs(mass).max())  # rigid-body inertia
     # same data with the dimensions in another order and omega reversed: the same model
     shuffled = rad.isel(omega=slice(None, None, -1)).transpose("influenced_dof", "radiating_dof", "omega")

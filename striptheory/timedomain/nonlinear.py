@@ -284,7 +284,8 @@ def build_nonlinear_model(hull, loading=None, *, forward_speed: float = 0.0, rad
                           psi_max: float = np.radians(60.0), immersion_levels: int = 9,
                           heel_levels: int = 5,
                           section_method: str = "lewis", horizontal_period: float | None = 120.0,
-                          reference_point=None, g: float = GRAVITY) -> NonlinearModel:
+                          reference_point=None, kernel_form: str = "consistent",
+                          g: float = GRAVITY) -> NonlinearModel:
     """Build the nonlinear model of ``hull`` with ``loading`` (as :func:`striptheory.api.compute_rao`).
 
     Parameters
@@ -293,6 +294,10 @@ def build_nonlinear_model(hull, loading=None, *, forward_speed: float = 0.0, rad
         A, B, A_inf at ``forward_speed``, about the same reference point); its retardation kernel is
         sampled at ``dt`` over ``kernel_duration`` [s]. Without it, constant ``added_mass`` and
         ``damping`` (6x6 [influenced, radiating], default zero) are used.
+    kernel_form : ``"consistent"`` (default): the kernel and A(inf) fitted to both A(w) and B(w)
+        (:func:`striptheory.timedomain.irf.consistent_kernel`, as the linear model's convolution), so
+        that the small-amplitude limit reproduces the tabulated coefficients; ``"damping"``: the kernel
+        of B(w) alone (:func:`~striptheory.timedomain.irf.retardation_kernel`) with the stored A(inf).
     excitation : RAO dataset of :func:`striptheory.api.compute_rao` whose ``diffraction_force`` is
         added (linear) when ``options.diffraction``.
     n_h, n_psi, psi_max : section-table resolution (see :func:`build_section_tables`).
@@ -317,6 +322,8 @@ def build_nonlinear_model(hull, loading=None, *, forward_speed: float = 0.0, rad
         raise InputError(f"forward_speed must be >= 0 m/s, got {forward_speed!r}")
     if not (dt > 0):
         raise InputError(f"dt must be positive, got {dt!r}")
+    if kernel_form not in ("consistent", "damping"):
+        raise InputError(f"kernel_form must be 'consistent' or 'damping', got {kernel_form!r}")
     for name, data in (("radiation", radiation), ("excitation", excitation)):
         depth = float(data["water_depth"]) if data is not None and "water_depth" in data else math.inf
         if math.isfinite(depth):
@@ -332,7 +339,7 @@ def build_nonlinear_model(hull, loading=None, *, forward_speed: float = 0.0, rad
     r_s = np.column_stack([tables.x - ref[0], np.zeros_like(tables.x), np.full_like(tables.x, -ref[2])])
 
     if radiation is not None:
-        from striptheory.timedomain.irf import retardation_kernel
+        from striptheory.timedomain.irf import consistent_kernel, retardation_kernel
 
         w = np.asarray(radiation["omega"].values, dtype=float)
         order = np.argsort(w)
@@ -345,7 +352,13 @@ def build_nonlinear_model(hull, loading=None, *, forward_speed: float = 0.0, rad
         else:  # no high-frequency limit given: B at the highest frequency (0 at rest)
             b_inf = bw[-1].copy() if forward_speed > 0 else np.zeros((6, 6))
         t_k = np.arange(0.0, kernel_duration + 0.5 * dt, dt)
-        kernel = retardation_kernel(w, bw, t_k, damping_inf=b_inf)
+        if kernel_form == "consistent":  # fitted to A and B, with its A(inf) (as the convolution)
+            aw = np.asarray(radiation["added_mass"].transpose("omega", *dims).values, dtype=float)[order]
+            kfit = consistent_kernel(w, aw, bw, damping_inf=b_inf)
+            kernel = kfit.kernel(t_k)
+            a_inf = np.asarray(kfit.added_mass_inf, dtype=float)
+        else:
+            kernel = retardation_kernel(w, bw, t_k, damping_inf=b_inf)
     else:
         a_inf = np.zeros((6, 6)) if added_mass is None else np.asarray(added_mass, dtype=float)
         b_inf = np.zeros((6, 6)) if damping is None else np.asarray(damping, dtype=float)
