@@ -9,12 +9,15 @@ Run: ``python -m validation.timedomain_irregular [--quick] [--long-hours H] [--h
    short-crested (cos-2s, s = 10) about 135 deg, Fn 0 (and Fn 0.2, 0.3 in head, bow and short-crested
    bow seas, STF form with ``heading_keeping="auto"``: the filtered autopilot, else the slowest of
    120, 60, 30 s the system check accepts); ``--std-hulls`` adds the S-175 (same sea). Prediction:
-   the variance of the *realised* components, ``sum_k a_k^2 |X(w_k, beta_k)|^2 / 2``,
-   ``X`` the frequency-domain solution of the dataset's own coefficients with the run's viscous roll
-   damping (``timedomain_raos.frequency_domain_response``; equal to the dataset RAO where that damping is
-   the dataset's), so that the comparison is not blurred by the sampling scatter of one realisation
-   (of the order of 5-10 % for a narrow-banded roll over 1 h); the continuous-spectrum prediction
-   ``sqrt(int |RAO|^2 S dw)`` is printed next to it. The statistics start after the ramp plus the
+   the std over the statistics window of the *steady response of the realised components*,
+   ``Re sum_k zeta_k X(w_k, beta_k) exp(-i w_e,k t)`` (:func:`steady_std`), ``X`` the frequency-domain
+   solution of the dataset's own coefficients with the run's viscous roll damping
+   (``timedomain_raos.frequency_domain_response``; equal to the dataset RAO where that damping is the
+   dataset's), so that the comparison is not blurred by the sampling scatter of one realisation (of
+   the order of 5-10 % for a narrow-banded roll over 1 h) nor by the beating of components that share
+   an encounter frequency (short-crested seas at speed); next to it the ratios to the sum of the
+   component variances ``sum_k a_k^2 |X|^2 / 2`` and to the continuous-spectrum prediction
+   ``sqrt(int |RAO|^2 S dw)``. The statistics start after the ramp plus the
    least-damped mode's decay time (``timedomain_raos.settle_time``). Criterion: 3 % for the restored
    modes (heave, roll, pitch).
 2. **Drift.** The linear model has no second-order force, so the mean velocity of surge, sway and yaw
@@ -106,6 +109,22 @@ STD_SEAS_ZERO_SPEED = ((180.0, None), (135.0, None), (90.0, None), (135.0, 10.0)
 STD_SEAS_SPEED = ((180.0, None), (135.0, None), (135.0, 10.0))
 
 
+def steady_std(model, waves, rao, t) -> np.ndarray:
+    """Std (6,) over the times ``t`` of the steady linear response ``Re sum_k zeta_k X_k exp(-i w_e,k t)``
+    (``rao`` (n, 6) the frequency-domain responses per unit amplitude of the components): the exact
+    prediction of the time domain over that window, cross terms included. The sum of the component
+    variances equals it only when every pair of encounter frequencies is separated by more than
+    ~2 pi / window; at speed in short-crested seas, components of different frequencies and directions
+    share an encounter frequency (Series 60, Fn 0.2, 135 deg, s = 10: 15 pairs closer than 2 pi /
+    3370 s) and the sum is off by up to 4 % (heave)."""
+    we = np.asarray(model.encounter_frequency(waves.omega, waves.direction), dtype=float)
+    zx = waves.complex_amplitude[:, None] * np.asarray(rao)
+    x = np.zeros((len(t), 6))
+    for k in range(len(we)):
+        x += np.real(np.exp(-1j * we[k] * t)[:, None] * zx[k][None, :])
+    return x.std(axis=0)
+
+
 def std_table(duration=3600.0, methods=("statespace", "convolution"), froude=(0.0, 0.2, 0.3),
               hulls=("series60_cb060",)):
     worst = 0.0
@@ -119,7 +138,8 @@ def _std_table_hull(name, duration, methods, froude):
     hull = load_hull(hull_path(name))
     print(f"\n## Standard deviations, {name}, JONSWAP Hs {HS} m Tp {TP} s, {duration:.0f} s, "
           "200 components")
-    print("| Fn | sea | method | " + " | ".join(f"{d} td/pred (spectral)" for d in ("Heave", "Roll", "Pitch"))
+    print("| Fn | sea | method | " + " | ".join(f"{d} td/steady (td/sum, td/spectral)"
+                                               for d in ("Heave", "Roll", "Pitch"))
           + " | drift Su/Sw/Ya (trend over the window / std) | window |")
     print("|---|---|---|---|---|---|---|---|")
     worst = 0.0
@@ -134,9 +154,11 @@ def _std_table_hull(name, duration, methods, froude):
             b_visc = _roll_damping(ds, heading, u)
             # prediction from the realised components
             var = np.zeros(6)
+            rao_k = []
             for wk, ak, bk in zip(waves.omega, waves.amplitude, waves.direction, strict=True):
                 b0 = float(np.angle(np.exp(1j * bk)))
                 x = frequency_domain_response(model, float(wk), b0, b_visc)
+                rao_k.append(x)
                 var += 0.5 * ak**2 * np.abs(x) ** 2
             spec = seastate.jonswap(w_grid, HS, TP, GAMMA)
             m0 = np.array([seastate.spectral_moment(w_grid, seastate.response_spectrum(
@@ -153,14 +175,15 @@ def _std_table_hull(name, duration, methods, froude):
                 late = t >= start
                 x = out.motion.values[late]
                 std = x.std(axis=0)
+                steady = steady_std(model, waves, np.array(rao_k), t[late])
                 cells = []
                 for d in (2, 3, 4):
                     if d == 3 and spreading is None and heading in (0.0, 180.0):
                         cells.append("- (not excited)")
                         continue
-                    r = std[d] / np.sqrt(var[d])
+                    r = std[d] / steady[d]
                     worst = max(worst, abs(r - 1))
-                    cells.append(f"{r:.3f} ({std[d] / np.sqrt(m0[d]):.3f})")
+                    cells.append(f"{r:.3f} ({std[d] / np.sqrt(var[d]):.3f}, {std[d] / np.sqrt(m0[d]):.3f})")
                 span = t[late][-1] - t[late][0]
                 drift = []
                 for d in (0, 1, 5):  # least-squares trend over the window: displacement / std
