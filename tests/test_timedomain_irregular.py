@@ -38,3 +38,25 @@ def test_bow_sea_std_within_3_percent_of_the_realised_spectrum_and_no_runaway_dr
     for d in (0, 1, 5):
         slope = np.polyfit(t[late] - t[late][0], x[:, d], 1)[0]
         assert abs(slope) * span < 3 * std[d], (d, slope)
+
+
+def test_steady_std_includes_the_beating_of_components_that_share_an_encounter_frequency():
+    """The prediction of validation/timedomain_irregular.py: two components of one encounter frequency
+    add coherently (std = |z1 X1 + z2 X2| / sqrt 2, not sqrt(|z1 X1|^2 + |z2 X2|^2) / sqrt 2); two far
+    apart in frequency add in variance (analytic)."""
+    from striptheory.seastate import WaveComponents
+
+    class Still:  # zero speed: the encounter frequency is the wave frequency
+        @staticmethod
+        def encounter_frequency(omega, direction):
+            return np.asarray(omega, dtype=float)
+
+    t = np.arange(0.0, 2000.0, 0.05)
+    rao = np.array([[0, 0, 1.0, 0, 0, 0], [0, 0, 1j, 0, 0, 0]], dtype=complex)
+    same = WaveComponents(np.array([0.8, 0.8]), np.array([1.0, 2.0]), np.array([0.0, 0.3]),
+                          np.array([np.pi, 0.5 * np.pi]))
+    zx = same.complex_amplitude * rao[:, 2]
+    assert abs(irr.steady_std(Still, same, rao, t)[2] - abs(zx.sum()) / np.sqrt(2)) < 1e-3
+    apart = WaveComponents(np.array([0.8, 1.3]), np.array([1.0, 2.0]), np.array([0.0, 0.3]),
+                           np.array([np.pi, np.pi]))
+    assert abs(irr.steady_std(Still, apart, rao, t)[2] - np.sqrt((1.0 + 4.0) / 2)) < 2e-3
