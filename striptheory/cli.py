@@ -21,6 +21,7 @@ import argparse
 import ast
 import importlib
 import pkgutil
+import re
 import sys
 import warnings
 from pathlib import Path
@@ -46,7 +47,11 @@ def _header(info: pkgutil.ModuleInfo) -> tuple[str, str] | None:
     are not plain string constants (the module is then imported)."""
     path = Path(info.module_finder.path) / f"{info.name}.py"
     try:
-        tree = ast.parse(path.read_text(encoding="utf-8"))
+        text = path.read_text(encoding="utf-8")
+        # the constants stand before the functions: parse the part up to the first top-level def/class
+        # (a statement boundary; every command is parsed on every call, the whole files took ~30 ms)
+        cut = re.search(r"^(?:def|class|async def|@)\b", text, re.M)
+        tree = ast.parse(text[:cut.start()] if cut else text)
     except (OSError, SyntaxError, UnicodeDecodeError):
         return None
     found: dict[str, str] = {}
