@@ -34,3 +34,22 @@ def rao_file(folder: Path, root: Path, hull: str, rao_args: list[str]) -> Path:
     finally:
         os.chdir(here)
     return path
+
+
+def communicate_after_signal(proc, timeout: float = 20.0) -> tuple[str, str]:
+    """``proc.communicate(timeout)`` for a child that was just signalled; if it is still running at the
+    timeout, fail with the child's signal state (blocked, ignored, caught masks from /proc) so that a
+    lost signal can be told from a slow child."""
+    import subprocess
+
+    try:
+        return proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        try:
+            status = Path(f"/proc/{proc.pid}/status").read_text()
+            state = " ".join(line for line in status.splitlines() if line.startswith(("State", "Sig", "Shd")))
+        except OSError:
+            state = "(no /proc status)"
+        proc.kill()
+        proc.communicate()
+        raise AssertionError(f"the child did not end within {timeout} s of the signal: {state}") from None

@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import xarray as xr
+from cli_helpers import communicate_after_signal
 
 from striptheory.dataset import write_netcdf
 from striptheory.errors import InputError
@@ -124,7 +125,7 @@ def test_signal_while_writing_leaves_no_temporary(tmp_path, sig, rc, line):
                             text=True)
     assert proc.stdout.readline().strip() == "writing"
     proc.send_signal(sig)
-    _, err = proc.communicate(timeout=20)
+    _, err = communicate_after_signal(proc, 20)
     assert proc.returncode == rc and err.strip() == line
     assert list(tmp_path.iterdir()) == []
 
@@ -165,7 +166,7 @@ def test_the_command_line_exit_code_names_the_signal(sig, rc, line):
                             text=True)
     assert proc.stdout.readline().strip() == "running"
     proc.send_signal(sig)
-    _, err = proc.communicate(timeout=20)
+    _, err = communicate_after_signal(proc, 20)
     assert (proc.returncode, err.strip()) == (rc, line)
 
 

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from cli_helpers import communicate_after_signal
 
 from striptheory.interrupts import handle_signals
 from striptheory.sections import frank, lewis
@@ -151,7 +152,7 @@ def test_sigint_during_the_2d_solve_of_rao_exits_130_with_one_line_and_no_file(t
     assert proc.poll() is None, proc.communicate()
     t0 = time.perf_counter()
     proc.send_signal(signal.SIGINT)
-    stdout, stderr = proc.communicate(timeout=60)
+    stdout, stderr = communicate_after_signal(proc, 60)
     latency = time.perf_counter() - t0
     assert proc.returncode == 130, (proc.returncode, stderr)
     assert stderr.strip() == "interrupted", stderr

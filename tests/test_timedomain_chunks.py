@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import timedomain_analytic as ana
+from cli_helpers import communicate_after_signal
 
 from striptheory import seastate
 from striptheory.dataset import write_netcdf
@@ -80,7 +81,7 @@ def test_sigint_during_simulate_exits_130_with_one_line_and_no_file(tmp_path):
     time.sleep(10.0)  # imports, set-up, into the integration
     assert proc.poll() is None, proc.communicate()
     proc.send_signal(signal.SIGINT)
-    stdout, stderr = proc.communicate(timeout=60)
+    stdout, stderr = communicate_after_signal(proc, 60)
     assert proc.returncode == 130, (proc.returncode, stderr)
     assert stderr.strip() == "interrupted" and stdout == ""
     assert sorted(p.name for p in tmp_path.iterdir()) == ["rao.nc"]
