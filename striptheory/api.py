@@ -809,8 +809,8 @@ def _surge_pair(hull, model: StripModel, a11: float, option: str):
     A11(0) and the option): a repeated run on the same hull and condition (other loadings' radii of
     gyration, headings, speeds or wave frequencies) does not redo the Haskind heading integrals. Its
     arrays are made read-only, as the memo's other values."""
-    if option not in SURGE_DAMPING:  # surge_radiation's own error
-        return surge_radiation(model, a11, option)
+    if option not in SURGE_DAMPING or not (np.isfinite(a11) and a11 > 0):  # surge_radiation's own error,
+        return surge_radiation(model, a11, option)                         # nothing memoized
 
     def compute():
         pair = surge_radiation(model, a11, option)

@@ -115,7 +115,8 @@ def test_signal_while_writing_leaves_no_temporary(tmp_path, sig, rc, line):
             with handle_signals(), atomic_path({str(tmp_path / 'out.txt')!r}) as tmp:
                 tmp.write_text("half")
                 print("writing", flush=True)
-                time.sleep(30)
+                for _ in range(300):  # short sleeps: a signal landing just before a sleep starts
+                    time.sleep(0.1)  # is taken at the next one (one long sleep would hide it)
         except Terminated:
             print("terminated", file=sys.stderr); sys.exit(143)
         except KeyboardInterrupt:
@@ -154,7 +155,8 @@ def test_the_command_line_exit_code_names_the_signal(sig, rc, line):
         def build_parser(argv):
             def run(args):
                 print("running", flush=True)
-                time.sleep(30)
+                for _ in range(300):  # short sleeps: a signal landing just before a sleep starts
+                    time.sleep(0.1)  # is taken at the next one (one long sleep would hide it)
             parser = argparse.ArgumentParser()
             parser.set_defaults(_run=run)
             return parser

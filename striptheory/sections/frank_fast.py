@@ -696,8 +696,8 @@ def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, 
     the whole complex system is factored instead, in its real form ``[[R, -S], [S, R]]`` with
     ``S = u v^T`` (the same LU, :func:`lu_factor_real`, on 2 m unknowns: no complex LU to compile; the
     singular values are those of the complex matrix), so the result keeps the accuracy of a direct
-    solve. Work space: ``work`` (m, m), ``piv`` (2 m,), ``xr`` (1 + 2 n_r, m), ``sig`` (n_r, 2 m) and
-    ``cwork`` (2 m, 2 m), all real.
+    solve. Its work space (allocated here, per call): ``work`` (m, m), ``piv`` (2 m,), ``xr`` (1 + 2 n_r, m),
+    ``sig`` (n_r, 2 m) and ``cwork`` (2 m, 2 m), all real.
     """
     rm_s, rm_a, pm_s, pm_a, uu_s, uu_a, uup_s, uup_a, vv_s, vv_a = mats
     nf = rm_s.shape[1]

@@ -446,6 +446,9 @@ def ikeda_roll_damping(
         hull_part = ikeda_hull(sections, zg)
     elif hull_part.zg != zg:
         raise InputError(f"hull_part was prepared for zg = {hull_part.zg:g} m, not {zg:g} m")
+    elif (len(hull_part.x) != len(sections)
+          or not np.allclose(np.sort([float(xs) for xs, _ in sections]), hull_part.x, rtol=0.0, atol=1e-9)):
+        raise InputError("hull_part was prepared for other sections (station positions differ)")
     secs, wet, x = hull_part.sections, hull_part.wet, hull_part.x
     area, r_f = hull_part.area, hull_part.r_f
     friction = _friction(area, r_f, w, phi, u, lpp, rho, nu)

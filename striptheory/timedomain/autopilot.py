@@ -223,6 +223,10 @@ class KeepingTerm:
     notch_width: float = 0.5
     notch_depth: float = AUTOPILOT_NOTCH_DEPTH
 
+    def __post_init__(self):
+        # hashable whatever the caller gave (the design's spectrum memo keys on the terms)
+        object.__setattr__(self, "notches", tuple(float(w) for w in np.atleast_1d(self.notches)))
+
     @property
     def notch(self) -> float | None:
         """The (first) notch frequency, None without notch."""

@@ -64,7 +64,12 @@ from striptheory.timedomain.stability import (
     convolution_unstable_count,
     motion_bound,
 )
-from striptheory.timedomain.statespace import RadiationStateSpace, fit_radiation_statespace, passivity_warning
+from striptheory.timedomain.statespace import (
+    STATESPACE_TOL,
+    RadiationStateSpace,
+    fit_radiation_statespace,
+    passivity_warning,
+)
 
 __all__ = ["CumminsModel", "controller_decay_rate", "harmonic_amplitude", "heading_keeping_gains",
            "ramp_factor", "simulate"]
@@ -557,7 +562,7 @@ def simulate(model: CumminsModel | xr.Dataset, waves: WaveComponents, duration: 
              extra_force: Callable[[float, np.ndarray, np.ndarray], np.ndarray] | None = None,
              ramp_time: float | None = None, kernel_duration: float = 40.0,
              statespace: RadiationStateSpace | None = None,
-             ss_tol: float = 0.005, ss_max_order: int = 10, output_every: int = 1,
+             ss_tol: float = STATESPACE_TOL, ss_max_order: int = 10, output_every: int = 1,
              motion_limit=None, speed_form: str | None = None,
              added_mass_inf: str | None = None, heading_keeping: float | str | None = "auto",
              heading_keeping_damping: float = 0.7, speed_keeping: float | str | None = "auto") -> xr.Dataset:
@@ -1009,16 +1014,17 @@ def _decoupled_blocks(matrix) -> list[np.ndarray]:
 
 def controller_decay_rate(bare, closed, rtol: float = 1e-4) -> float:
     """The slowest decay rate ``min(-Re lambda)`` [1/s] of the eigenvalues ``closed`` of the system with
-    the heading keeping that do not occur (within ``rtol`` relative, 1e-3 1/s absolute floor) among
-    ``bare``, those of the system without it: the modes the controller changed or added (the decay
-    time of its transient, ``ln 500 / rate`` to 0.2 %); ``inf`` when none."""
+    the heading keeping that do not occur among ``bare``, those of the system without it (a match:
+    within ``rtol`` x max(|lambda|, 1e-3 1/s)): the modes the controller changed or added (the decay
+    time of its transient, ``ln 500 / rate`` to 0.2 %); ``inf`` when none, never below 0 (a mode at the
+    stability limit does not decay)."""
     bare = np.asarray(bare, dtype=complex)
     rates = []
     for lam in np.asarray(closed, dtype=complex):
         if len(bare) and np.min(np.abs(bare - lam)) <= rtol * max(abs(lam), 1e-3):
             continue
         rates.append(-lam.real)
-    return float(min(rates)) if rates else float("inf")
+    return max(float(min(rates)), 0.0) if rates else float("inf")
 
 
 def heading_keeping_gains(inertia, added_mass_inf, stiffness, period: float,
