@@ -21,9 +21,9 @@ from striptheory.timedomain.autopilot import (
     SPEED_KEEPING_DAMPING,
     SPEED_KEEPING_ORDER,
     SPEED_KEEPING_PERIOD,
-    keeping_statespace,
-    keeping_transfer,
-    wave_filter,
+    cascade_statespace,
+    filter_sections,
+    sections_response,
 )
 from striptheory.timedomain.resistance import frictional_resistance, resistance_derivative
 from validation.cases import timedomain_raos as case
@@ -35,18 +35,18 @@ SURGE, SWAY, ROLL, YAW = 0, 1, 3, 5
 def test_wave_filter_and_its_state_space_are_the_butterworth_low_pass_with_the_notch(order):
     wf, w0 = 0.6, 1.4
     b, a = signal.butter(order, wf, analog=True)  # scipy's design, highest power first
-    num, den = wave_filter(wf, order, notch=w0, notch_width=0.5, notch_depth=0.05)
+    sections = filter_sections(wf, order, [w0], notch_depth=0.05, notch_width=0.5)
     k_p, k_d = 3.0, 7.0
-    sa, sb, sc = keeping_statespace(YAW, k_p, k_d, (num, den))
+    sa, sb, sc = cascade_statespace(YAW, k_p, k_d, sections)
     for w in (0.05, 0.3, 0.6, 1.4, 3.0):
         s = -1j * w
         notch = (s**2 + 2 * 0.05 * 0.5 * w0 * s + w0**2) / (s**2 + 2 * 0.5 * w0 * s + w0**2)
         ref = (k_p + k_d * s) * np.polyval(b, s) / np.polyval(a, s) * notch / s  # force per velocity
         g_ss = (sc @ np.linalg.solve(s * np.eye(sa.shape[0]) - sa, sb))[YAW, YAW]
         assert g_ss == pytest.approx(ref, rel=1e-9)
-        assert keeping_transfer(s, k_p, k_d, (num, den)) == pytest.approx(ref, rel=1e-9)
+        assert (k_p + k_d * s) * sections_response(sections, s) / s == pytest.approx(ref, rel=1e-9)
     # the notch: gain 0.05 at its centre
-    h = np.polyval(num, 1j * w0) / np.polyval(den, 1j * w0)
+    h = sections_response(sections, 1j * w0)
     lp = np.polyval(b, 1j * w0) / np.polyval(a, 1j * w0)
     assert abs(h / lp) == pytest.approx(0.05, rel=1e-9)
 

@@ -33,8 +33,7 @@ import numpy as np
 
 __all__ = ["KeepingTerm", "bare_hull_response", "butterworth_denominator", "cascade_statespace",
            "design_heading_keeping", "encounter_band", "exact_notch_frequencies", "filter_sections",
-           "heading_candidates", "keeping_statespace", "keeping_transfer", "speed_keeping", "transfer_matrix",
-           "wave_filter", "wave_frequency_effect"]
+           "heading_candidates", "speed_keeping", "transfer_matrix", "wave_frequency_effect"]
 
 
 def butterworth_denominator(order: int) -> np.ndarray:
@@ -48,65 +47,13 @@ def butterworth_denominator(order: int) -> np.ndarray:
     return np.real(np.poly(poles))
 
 
-def wave_filter(omega_f: float, order: int, notch=None, notch_depth: float = 0.1,
-                notch_width: float = 0.5):
-    """``(num, den)`` (highest power first) of the wave filter: the Butterworth low-pass of order n at
-    ``omega_f``, optionally in cascade with a notch at ``notch`` [rad/s] (Fossen's cascade of low-pass
-    and notch filters): ``(s^2 + 2 d z w0 s + w0^2) / (s^2 + 2 z w0 s + w0^2)``, ``z = notch_width``,
-    ``d = notch_depth`` (the gain at w0)."""
-    wf = float(omega_f)
-    den = butterworth_denominator(order) * wf ** np.arange(int(order) + 1)  # wf^n B_n(s / wf)
-    num = np.array([den[-1]])  # unit gain at s = 0
-    if notch is not None:
-        w0, z = float(notch), float(notch_width)
-        num = np.polymul(num, [1.0, 2 * notch_depth * z * w0, w0**2])
-        den = np.polymul(den, [1.0, 2 * z * w0, w0**2])
-    return num, den
-
-
-def keeping_transfer(s, k_p: float, k_d: float, filt):
-    """``(k_p + k_d s) H(s) / s``: the force per unit **velocity** of the keeping term at ``s``
-    (``F = -G(s) xd``), for a frequency-domain solve (``s = -i w`` with ``q = Re Q exp(-i w t)``);
-    ``filt = (num, den)`` of :func:`wave_filter`."""
-    s = np.asarray(s, dtype=complex)
-    num, den = filt
-    return (k_p + k_d * s) * np.polyval(num, s) / np.polyval(den, s) / s
-
-
-def keeping_statespace(dof: int, k_p: float, k_d: float, filt):
-    """(A, B, C) of the keeping term of DOF ``dof`` driven by the velocity: ``z' = A z + B xd``,
-    ``mu = C z`` (the force is ``-mu``). States: ``q = int xd_dof``, then the controllable canonical
-    form of ``(k_p + k_d s) num(s) / den(s)`` driven by q (den monic, of higher degree than the
-    numerator: a low-pass of order >= 2)."""
-    num, den = (np.asarray(x, dtype=float) for x in filt)
-    den = den / den[0]
-    full = np.polymul([float(k_d), float(k_p)], num / 1.0)
-    n = len(den) - 1
-    if len(np.trim_zeros(full, "f")) > n:
-        raise ValueError("the keeping term needs a wave filter of relative degree >= 2")
-    cnum = np.zeros(n)
-    tail = full[-n:] if len(full) >= n else np.concatenate([np.zeros(n - len(full)), full])
-    cnum[:] = tail[::-1]                 # lowest power first
-    m = n + 1
-    a = np.zeros((m, m))
-    b = np.zeros((m, 6))
-    c = np.zeros((6, m))
-    b[0, dof] = 1.0                      # q' = xd_dof
-    for j in range(1, n):                # w_j' = w_(j+1): w_1 = v, w_j = v^(j-1), den(s) v = q
-        a[j, j + 1] = 1.0
-    a[n, 0] = 1.0
-    a[n, 1:] = -den[::-1][:n]            # v^(n) = q - sum_j den_j v^(j)
-    c[dof, 1:] = cnum                    # output num(s) v
-    return a, b, c
-
-
 def filter_sections(omega_f: float, order: int, notches=(), notch_depth: float = 0.1,
                     notch_width: float = 0.5):
     """The wave filter as a list of ``(num, den)`` sections (highest power first): the Butterworth
     low-pass of order n at ``omega_f`` (unit gain at 0), then one notch
     ``(s^2 + 2 d z w0 s + w0^2) / (s^2 + 2 z w0 s + w0^2)`` per frequency ``w0`` in ``notches``
-    (``d = notch_depth``, 0 for an exact zero at ``w0``; ``z = notch_width``). Their product is
-    :func:`wave_filter`; kept apart, a filter with many notches stays well conditioned."""
+    (``d = notch_depth``, 0 for an exact zero at ``w0``; ``z = notch_width``). Kept apart (not
+    multiplied out), a filter with many notches stays well conditioned."""
     wf = float(omega_f)
     den = butterworth_denominator(order) * wf ** np.arange(int(order) + 1)
     out = [(np.array([den[-1]]), den)]
