@@ -153,7 +153,6 @@ def _export(args: argparse.Namespace, ds, rad) -> int:
     from striptheory.dataset import write_netcdf
     from striptheory.io.bemio import write_bemio_h5
     from striptheory.io.wamit import single_speed, write_wamit
-    from striptheory.timedomain.irf import irf_dataset
     from striptheory.timedomain.statespace import fit_radiation_statespace, passivity_warning
 
     if args.format == "wamit":
@@ -176,7 +175,12 @@ def _export(args: argparse.Namespace, ds, rad) -> int:
     check_allocation((args.irf_duration / args.irf_dt + 1, 36 + src.sizes.get("omega", 1)),
                      f"--irf-duration {args.irf_duration:g} / --irf-dt {args.irf_dt:g}")
     time = np.arange(0.0, args.irf_duration + 0.5 * args.irf_dt, args.irf_dt)
-    k = irf_dataset(src, time)
+    # the kernel fitted to A(w) and B(w) (irf.consistent_kernel, the convolution's) with the dataset's
+    # A(inf) where it still fits, else a fitted one: the file's K, A(inf), A(w) and B(w) satisfy Ogilvie's
+    # relation; the state space is fitted with the same A(inf) (docs/timedomain.md, "Exported kernels")
+    from striptheory.io.irf_export import export_irf
+
+    k = export_irf(src, time)
     rd = src["radiation_damping"].transpose("omega", "influenced_dof", "radiating_dof").values
     am = src["added_mass"].transpose("omega", "influenced_dof", "radiating_dof").values
     ainf = k["added_mass_inf"].transpose("influenced_dof", "radiating_dof").values
@@ -192,18 +196,16 @@ def _export(args: argparse.Namespace, ds, rad) -> int:
         warnings.warn(f"the IRF does not reproduce the added mass (Ogilvie relation) to {worst:.2g} relative "
                       "error: the frequency grid is too coarse or too short for the kernel; compute the RAO "
                       "dataset on more frequencies, up to higher omega", stacklevel=2)
-    from striptheory.timedomain.irf import added_mass_inf_mismatch, implied_added_mass_inf
-    from striptheory.timedomain.simulate import ADDED_MASS_INF_WARNING
+    from striptheory.timedomain.irf import added_mass_inf_mismatch
 
-    implied, _ = implied_added_mass_inf(src["omega"].values, am, rd, damping_inf=binf)
-    mismatch = added_mass_inf_mismatch(ainf, implied, am)
-    if mismatch.max() > ADDED_MASS_INF_WARNING:
-        i, j = np.unravel_index(int(np.argmax(mismatch)), mismatch.shape)
-        warnings.warn(f"the exported A(inf) disagrees with the value the A(w), B(w) data imply by Ogilvie's "
-                      f"relation by up to {100 * mismatch.max():.3g} % of max|A_ij| (A[{DOF_NAMES[i]}, "
-                      f"{DOF_NAMES[j]}] {ainf[i, j]:.4g} against {implied[i, j]:.4g}): the frequency grid "
-                      "is too short for the kernel; compute the RAO dataset up to a higher frequency",
-                      stacklevel=2)
+    stored = k["added_mass_inf_dataset"].transpose("influenced_dof", "radiating_dof").values
+    change = added_mass_inf_mismatch(ainf, stored, am)
+    i, j = np.unravel_index(int(np.argmax(change)), change.shape)
+    n_fit = int(k["added_mass_inf_fitted"].sum())
+    print(f"A(inf): the dataset's, {n_fit} of 36 entries fitted with the kernel "
+          f"(up to {100 * change.max():.3g} % of max|A_ij|: A[{DOF_NAMES[i]}, {DOF_NAMES[j]}] "
+          f"{ainf[i, j]:.4g}, dataset {stored[i, j]:.4g}); "
+          f"kernel A(w) error {100 * float(k['kernel_added_mass_error'].max()):.2g} %")
     print(fit.summary())
     if not fit.passive:  # never happens with the enforcement; refused rather than exported
         raise InputError("the radiation state-space fit could not be made passive; nothing exported")

@@ -7,7 +7,11 @@ the dimensions reversed, so ``hydro.A(i, j, f)`` appears as ``[i, j, f]`` after 
   (``water_depth`` is the string ``infinite`` in deep water, as BEMIO writes it);
 * ``/body1/properties/{name, body_number, cg, cb, disp_vol, dof, dof_start, dof_end}``;
 * ``/body1/hydro_coeffs/linear_restoring_stiffness`` [i, j] = C / (rho g);
-* ``added_mass/all`` [i, j, f] = A / rho, ``added_mass/inf_freq`` [i, j] = A(inf) / rho;
+* ``added_mass/all`` [i, j, f] = A / rho, ``added_mass/inf_freq`` [i, j] = A(inf) / rho: the A(inf) of
+  the IRF when one is written (the kernel and A(inf) fitted together, ``irf_dataset(consistent=True)``,
+  so that K, A(inf), A(w) and B(w) satisfy Ogilvie's relation, as WEC-Sim's radiationIRF itself
+  recomputes Ainf from its kernel for non-WAMIT data), the dataset's otherwise; the dataset's value
+  is kept in ``added_mass/inf_freq_dataset`` when it differs (not read by WEC-Sim);
 * ``radiation_damping/all`` [i, j, f] = B / (rho w);
 * ``excitation/{re, im, mag, phase}`` [i, beta, f] = X / (rho g) in WAMIT's ``exp(+i w t)``
   convention (the conjugate of ours, as WEC-Sim's readCAPYTAINE does), phase in rad;
@@ -74,7 +78,9 @@ def write_bemio_h5(
     ----------
     ds : RAO dataset (docs/dataset.md), one forward speed, U = 0.
     path : output ``.h5`` file.
-    irf : output of :func:`striptheory.timedomain.irf.irf_dataset` (optional).
+    irf : output of :func:`striptheory.timedomain.irf.irf_dataset` (optional); its ``added_mass_inf``
+        is written as ``inf_freq`` (the A(inf) the kernel goes with; the state space must be fitted
+        with the same one).
     irf_omega : the frequencies [rad/s] the IRF was computed from (default: those of ``ds``); written
         to ``impulse_response_fun/w``.
     statespace : :class:`striptheory.timedomain.statespace.RadiationStateSpace` (optional).
@@ -146,7 +152,16 @@ def write_bemio_h5(
         _put(
             h5, h + "linear_restoring_stiffness", c / (rho * g), "Hydrostatic stiffness (normalized by rho*g)"
         )
-        _put(h5, h + "added_mass/inf_freq", a_inf / rho, "Infinite frequency added mass (normalized by rho)")
+        a_inf_k = a_inf
+        if irf is not None and "added_mass_inf" in irf:
+            a_inf_k = np.asarray(irf["added_mass_inf"].transpose("influenced_dof", "radiating_dof").values,
+                                 dtype=float)
+        _put(h5, h + "added_mass/inf_freq", a_inf_k / rho,
+             "Infinite frequency added mass (normalized by rho)")
+        if not np.array_equal(a_inf_k, a_inf):
+            _put(h5, h + "added_mass/inf_freq_dataset", a_inf / rho, "Infinite frequency added mass of the "
+                 "input dataset (normalized by rho; inf_freq is the one fitted with the impulse response "
+                 "function)")
         _put(h5, h + "added_mass/all", np.moveaxis(a, 0, -1) / rho, "Added mass (normalized by rho)")
         _put(
             h5,
