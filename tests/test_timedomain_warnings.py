@@ -28,7 +28,8 @@ def test_passivity_warning_only_below_the_round_off_tolerance():
 @pytest.mark.parametrize("omega, warned", [("0.3:3.0:8", True), ("0.2:4.0:24", False)])
 def test_export_warns_when_the_irf_misses_the_ogilvie_relation(tmp_path, capsys, omega, warned):
     """A short, coarse frequency grid cannot carry the retardation kernel: the IRF's added mass (Ogilvie
-    relation) misses the data; a fine grid to high omega does not trigger the warning."""
+    relation) misses the data and is warned, naming the entry; a fine grid to high omega is not warned
+    by the Ogilvie check, and its kernel reproduces A(w) within a few % of each entry's peak."""
     res = rao_file(tmp_path, ROOT, "hulls/series60_cb060",
                    ["--omega", omega, "--headings", "180", "--method", "lewis", "--quiet"])
     capsys.readouterr()
@@ -36,5 +37,13 @@ def test_export_warns_when_the_irf_misses_the_ogilvie_relation(tmp_path, capsys,
     io = capsys.readouterr()
     line = next(s for s in io.out.splitlines() if "Ogilvie consistency" in s)
     error = float(line.rsplit(" ", 1)[1])
-    assert ("Ogilvie relation" in io.err) == warned
-    assert f"{error:.2g} relative" in io.err or not warned  # the warning quotes the printed error
+    # the exported kernel is fitted to A and B (io/irf_export.py): the fit names the entries it cannot
+    # reproduce within 2 % (irf.KERNEL_ADDED_MASS_WARNING, as the convolution does), the sampled kernel's
+    # Ogilvie check warns above 10 % (scaled by the diagonal pair)
+    kernel = next(s for s in io.out.splitlines() if "kernel A(w) error" in s)
+    kernel_error = float(kernel.rsplit(" ", 2)[1]) / 100
+    assert f"{error:.2g} relative" in io.err or "Ogilvie relation" not in io.err  # quotes the printed error
+    if warned:
+        assert "retardation kernel reproduces A[" in io.err and kernel_error > 0.05
+    else:
+        assert "Ogilvie relation" not in io.err and error < 0.05 and kernel_error < 0.03

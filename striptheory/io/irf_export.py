@@ -36,7 +36,9 @@ def export_irf(radiation: xr.Dataset, time, *, keep: float = KEEP_DATASET_ERROR)
     """
     from striptheory.timedomain import irf
 
-    out = irf.irf_dataset(radiation, time, consistent=True)  # A(inf) fitted for every entry
+    with warnings.catch_warnings(record=True) as notes:  # A(inf) fitted for every entry
+        warnings.simplefilter("always")
+        out = irf.irf_dataset(radiation, time, consistent=True)
     src = radiation.sortby("omega")
     w = np.asarray(src["omega"].values, dtype=float)
     a = _mat(src["added_mass"], ("omega",))
@@ -54,12 +56,11 @@ def export_irf(radiation: xr.Dataset, time, *, keep: float = KEEP_DATASET_ERROR)
     flag = ~keep_entry
     if keep_entry.any():
         mixed = np.where(keep_entry, stored, fitted_inf)
-        with warnings.catch_warnings(record=True) as notes:
+        with warnings.catch_warnings(record=True) as mixed_notes:
             warnings.simplefilter("always")
             kfit = irf.consistent_kernel(w, a, b, damping_inf=b_inf, added_mass_inf=mixed)
         if kfit.added_mass_error.max() <= max(keep, fitted_err.max()):
-            for note in notes:
-                warnings.warn(note.message, stacklevel=2)
+            notes = mixed_notes
             t = np.asarray(out["time"].values, dtype=float)
             k = kfit.kernel(t)
             out["retardation_kernel"] = (("time",) + dims, k, out["retardation_kernel"].attrs)
@@ -70,6 +71,8 @@ def export_irf(radiation: xr.Dataset, time, *, keep: float = KEEP_DATASET_ERROR)
                                              out["ogilvie_relative_error"].attrs)
         else:  # the mixed fit is worse than the fully fitted one: export that
             flag = np.ones((6, 6), dtype=bool)
+    for note in notes:  # the warnings of the exported kernel only (irf.KERNEL_ADDED_MASS_WARNING)
+        warnings.warn(note.message, stacklevel=2)
     out["added_mass_inf_dataset"] = (dims, stored, {
         "long_name": "infinite-frequency added mass of the input dataset"})
     out["added_mass_inf_fitted"] = (dims, flag.astype(np.int8), {
