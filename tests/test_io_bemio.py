@@ -107,3 +107,25 @@ def test_missing_or_non_finite_inputs_are_refused(tmp_path):
     with pytest.raises(InputError, match="'excitation_force' has NaN"):
         bemio.write_bemio_h5(bad, tmp_path / "b.h5")
     assert not (tmp_path / "a.h5").exists() and not (tmp_path / "b.h5").exists()
+
+
+def test_inf_freq_is_the_kernels_added_mass_inf_and_the_datasets_is_kept(tmp_path):
+    # an IRF dataset whose A(inf) differs from the RAO dataset's (as the exported consistent kernel's
+    # may): inf_freq carries the kernel's, inf_freq_dataset the dataset's; without an IRF, the dataset's
+    ds = ana.rao_dataset(OMEGA, BETAS)
+    k = irf.irf_dataset(ana.radiation_dataset(OMEGA), np.arange(0, 10, 0.1))
+    shifted = ana.A_INF.copy()
+    shifted[2, 4] = shifted[4, 2] = ana.A_INF[2, 4] + 1234.0
+    k["added_mass_inf"] = (("influenced_dof", "radiating_dof"), shifted)
+    bemio.write_bemio_h5(ds, tmp_path / "k.h5", irf=k)
+    with h5py.File(tmp_path / "k.h5", "r") as h5:
+        h = h5["body1/hydro_coeffs/added_mass"]
+        np.testing.assert_allclose(h["inf_freq"][()] * RHO, shifted, rtol=1e-12)
+        np.testing.assert_allclose(h["inf_freq_dataset"][()] * RHO, ana.A_INF, rtol=1e-12)
+    back = bemio.read_bemio_h5(tmp_path / "k.h5")
+    np.testing.assert_allclose(back["added_mass_inf_dataset"], ana.A_INF, rtol=1e-12)
+    bemio.write_bemio_h5(ds, tmp_path / "plain.h5")
+    with h5py.File(tmp_path / "plain.h5", "r") as h5:
+        h = h5["body1/hydro_coeffs/added_mass"]
+        assert "inf_freq_dataset" not in h
+        np.testing.assert_allclose(h["inf_freq"][()] * RHO, ana.A_INF, rtol=1e-12)

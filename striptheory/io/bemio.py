@@ -229,6 +229,8 @@ def read_bemio_h5(path: str | os.PathLike) -> dict:
             "wave_direction": np.radians(h5["simulation_parameters/wave_dir"][()].ravel()),
             "added_mass": np.moveaxis(h["added_mass/all"][()], -1, 0) * rho,
             "added_mass_inf": h["added_mass/inf_freq"][()] * rho,
+            "added_mass_inf_dataset": h["added_mass/inf_freq_dataset"][()] * rho
+            if "added_mass/inf_freq_dataset" in h else h["added_mass/inf_freq"][()] * rho,
             "radiation_damping": np.moveaxis(h["radiation_damping/all"][()], -1, 0) * rho * w[:, None, None],
             "hydrostatic_stiffness": h["linear_restoring_stiffness"][()] * rho * g,
             "excitation_force": np.conj(h["excitation/re"][()] + 1j * h["excitation/im"][()]) * rho * g,
