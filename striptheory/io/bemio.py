@@ -8,8 +8,9 @@ the dimensions reversed, so ``hydro.A(i, j, f)`` appears as ``[i, j, f]`` after 
 * ``/body1/properties/{name, body_number, cg, cb, disp_vol, dof, dof_start, dof_end}``;
 * ``/body1/hydro_coeffs/linear_restoring_stiffness`` [i, j] = C / (rho g);
 * ``added_mass/all`` [i, j, f] = A / rho, ``added_mass/inf_freq`` [i, j] = A(inf) / rho: the A(inf) of
-  the IRF when one is written (the kernel and A(inf) fitted together, ``irf_dataset(consistent=True)``,
-  so that K, A(inf), A(w) and B(w) satisfy Ogilvie's relation, as WEC-Sim's radiationIRF itself
+  the IRF when one is written (``striptheory export``: the kernel fitted to A and B with the
+  dataset's A(inf) where it fits and a fitted one elsewhere, ``io/irf_export.py``, so that K, A(inf),
+  A(w) and B(w) satisfy Ogilvie's relation, as WEC-Sim's radiationIRF itself
   recomputes Ainf from its kernel for non-WAMIT data), the dataset's otherwise; the dataset's value
   is kept in ``added_mass/inf_freq_dataset`` when it differs (not read by WEC-Sim);
 * ``radiation_damping/all`` [i, j, f] = B / (rho w);
