@@ -30,8 +30,8 @@ frequency solved by up to 1.85 times (per section); with 8 it bracketed it in al
 even 8 did: hence 21; docs/strip_theory.md; found since: the S-175, two sections near the stern 1.2
 times over their estimate at 3e-4 of the peak).
 A higher-order interpolant (Floater-Hormann d = 3, AAA, Chebyshev polynomials, other node maps) was
-measured and not adopted: fewer solves only with the error known in advance (61-74 % of these
-counts), and its every-2nd-node estimate is looser than the spline's (docs/strip_theory.md).
+measured and not adopted: fewer solves only with the error known in advance (61-74 % of today's
+counts); with an estimate that brackets the measured errors, 77-83 % (docs/strip_theory.md).
 Measured errors of the default (21 nodes, then 41, tolerance 5e-3 of each curve's peak): Series 60
 PDStrip-sized grid 2.3e-3, Wigley III full sweep 8e-4, Series 60 at zero speed 4e-4 (of each curve's
 peak, largest over sections, curves and the potentials; tests/test_strip_section_grid.py).
