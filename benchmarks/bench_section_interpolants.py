@@ -11,13 +11,14 @@ ratio (a-posteriori estimate: the interpolant through every 2nd node at the node
 error), which decides how many sections a bracketing estimate refines. Results: docs/strip_theory.md
 ("Fewer 2-D solves").
 
-Run: ``NUMBA_NUM_THREADS=1 python benchmarks/bench_section_interpolants.py`` (~15 min on one core,
-most of it AAA column by column).
+Run: ``NUMBA_NUM_THREADS=1 python benchmarks/bench_section_interpolants.py [--aaa]`` (~1.5 min on one
+core; ``--aaa`` adds AAA, column by column: more than 15 minutes).
 """
 
 from __future__ import annotations
 
 import os
+import sys
 import warnings
 
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
@@ -115,7 +116,7 @@ def skip_estimate(kind, x, h) -> float:
 
 def main() -> None:
     frank = default_section_solver("frank")
-    kinds = ["cubic", "fh3", "fh4", "fh5", "aaa"]
+    kinds = ["cubic", "fh3", "fh4", "fh5"] + (["aaa"] if "--aaa" in sys.argv[1:] else [])
     for name, (contours, grid, rho, g, ref) in cases(frank).items():
         live = [i for i, h in enumerate(ref) if not h.info.get("null_section")]
         s = np.sqrt(grid)
