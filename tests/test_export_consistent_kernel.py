@@ -142,3 +142,16 @@ def test_netcdf_kernel_and_ainf_reproduce_the_added_mass_and_damping(exported):
     assert max(err_b.values()) < 0.01, err_b
     # the same kernel with the dataset's A(inf) in the fitted entries would not be consistent
     assert _errors(_ogilvie(t, k, w, a_inf_ds)[0], a_data)[(2, 4)] > 0.02
+
+
+def test_export_fits_the_state_space_to_the_package_default_tolerance():
+    """The command line writes its default as a literal (command modules import no numpy at module
+    level); it must be the fit's own default."""
+    import argparse
+
+    from striptheory.commands import export
+    from striptheory.timedomain.statespace import STATESPACE_TOL
+
+    parser = argparse.ArgumentParser()
+    export.add_arguments(parser)
+    assert parser._option_string_actions["--ss-tol"].default == STATESPACE_TOL
