@@ -14,7 +14,6 @@ by default the centre of gravity.
 
 from __future__ import annotations
 
-import contextlib
 import math
 import warnings
 from collections.abc import Callable, Sequence
@@ -678,14 +677,8 @@ def compute_rao(hull, loading=None, omega=None, wave_direction=None, forward_spe
                               section_solver=solver, g=g, progress=progress, water_depth=water_depth)
 
     hs = section_hydrostatics(model)
-    with contextlib.ExitStack() as stack:
-        if progress and surge_zero_frequency == "panel":
-            from striptheory.bem3d import kernels as bem3d_kernels
-            from striptheory.jitcache import compiling_notice
-
-            kernels = [bem3d_kernels.influence_matrices, bem3d_kernels.dense_solve]
-            stack.enter_context(compiling_notice(kernels, "the 3-D panel kernels", typical=3))
-        a11, a11_method = _surge_zero_frequency(hull, cond, hs["volume"], model.rho, surge_zero_frequency)
+    # (the 3-D double body behind surge_zero_frequency="panel" is numpy: nothing to compile)
+    a11, a11_method = _surge_zero_frequency(hull, cond, hs["volume"], model.rho, surge_zero_frequency)
     bar = None
     if progress:
         from tqdm import tqdm

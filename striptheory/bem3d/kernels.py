@@ -1,7 +1,9 @@
-"""Numba kernels: potential and normal velocity of flat constant-strength source panels.
+"""Potential and normal velocity of flat constant-strength source panels, vectorised in numpy.
 
-Pure functions on plain arrays (``cache=True``). For a flat polygon P with unit normal n (right-hand
-rule of its vertex order) and a field point x, with ``I(x) = int_P dS / |x - xi|``:
+Pure functions on plain arrays, evaluated over all (field point, panel) pairs at once (no numba: the
+double body is solved once per hull, and compiling loop kernels for it cost ~2.3 s on a fresh install,
+issue 19). For a flat polygon P with unit normal n (right-hand rule of its vertex order) and a field
+point x, with ``I(x) = int_P dS / |x - xi|``:
 
 * exact (Hess & Smith 1964, in the edge/solid-angle form of Newman 1986)::
 
@@ -19,71 +21,96 @@ rule of its vertex order) and a field point x, with ``I(x) = int_P dS / |x - xi|
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
-from numba import njit
+import scipy.linalg
+
+#: near pairs evaluated per block (the temporaries stay in the CPU caches)
+_CHUNK = 16384
 
 
-@njit(cache=True)
-def _tri_solid_angle(x, a, b, c):
-    r1x, r1y, r1z = a[0] - x[0], a[1] - x[1], a[2] - x[2]
-    r2x, r2y, r2z = b[0] - x[0], b[1] - x[1], b[2] - x[2]
-    r3x, r3y, r3z = c[0] - x[0], c[1] - x[1], c[2] - x[2]
-    n1 = math.sqrt(r1x * r1x + r1y * r1y + r1z * r1z)
-    n2 = math.sqrt(r2x * r2x + r2y * r2y + r2z * r2z)
-    n3 = math.sqrt(r3x * r3x + r3y * r3y + r3z * r3z)
-    num = (r1x * (r2y * r3z - r2z * r3y) + r1y * (r2z * r3x - r2x * r3z) + r1z * (r2x * r3y - r2y * r3x))
-    den = (n1 * n2 * n3 + (r1x * r2x + r1y * r2y + r1z * r2z) * n3
-           + (r1x * r3x + r1y * r3y + r1z * r3z) * n2 + (r2x * r3x + r2y * r3y + r2z * r3z) * n1)
-    if num == 0.0 and den <= 0.0:
-        return 0.0  # degenerate triangle (or x on its edge): no contribution
-    return 2.0 * math.atan2(num, den)
+def _tri_solid_angle(a, b, c, na, nb, nc):
+    """Signed solid angle of the triangles (x + a, x + b, x + c) seen from the field points x.
 
-
-@njit(cache=True)
-def panel_integrals(x, quad, normal):
-    """Exact ``I`` and ``grad I`` (3,) of one flat quadrilateral ``quad`` (4, 3) at the point ``x`` (3,).
-
-    ``normal`` (3,) is the unit right-hand normal of the vertex order. A repeated vertex (triangle) is
-    allowed. At a point on the panel's plane inside it, the normal part of the gradient is the limit
-    from the side the normal points to only if the caller replaces it (it is 0 or +-2 pi there).
+    ``a``, ``b``, ``c``: tuples of the three component arrays of the vertices relative to x; ``na``,
+    ``nb``, ``nc`` their lengths. Degenerate triangles (or x on an edge: numerator 0, denominator
+    <= 0) contribute 0 (Van Oosterom & Strackee 1983).
     """
+    ax, ay, az = a
+    bx, by, bz = b
+    cx, cy, cz = c
+    num = ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx)
+    den = (na * nb * nc + (ax * bx + ay * by + az * bz) * nc + (ax * cx + ay * cy + az * cz) * nb
+           + (bx * cx + by * cy + bz * cz) * na)
+    omega = 2.0 * np.arctan2(num, den)
+    omega[(num == 0.0) & (den <= 0.0)] = 0.0
+    return omega
+
+
+def panel_integrals_many(x, quads, normals):
+    """Exact ``I`` (p,) and ``grad I`` (p, 3) of flat quadrilaterals at field points, pairwise.
+
+    ``x`` (p, 3) field points, ``quads`` (p, 4, 3) panels, ``normals`` (p, 3) their unit right-hand
+    normals: row k is the k-th point with the k-th panel. A repeated vertex (triangle) is allowed. At
+    a point on a panel's plane inside it, the normal part of the gradient is 0 or +-2 pi: the caller
+    replaces it by the one-sided limit it needs.
+    """
+    idx = np.arange(len(x))
+    pot, gx, gy, gz = _pair_integrals(x[:, 0], x[:, 1], x[:, 2], idx, _edge_data(quads, normals))
+    return pot, np.stack([gx, gy, gz], axis=-1)
+
+
+def _edge_data(quads, normals):
+    """Per-panel data of the four edges: vertices (4, 3, n), lengths (4, n), ``nu`` (4, 3, n), normals."""
+    q = np.ascontiguousarray(np.transpose(quads, (1, 2, 0)))             # (4, 3, n)
+    t = np.roll(q, -1, axis=0) - q                                        # edge k: vertex k -> k + 1
+    ln = np.sqrt(np.sum(t * t, axis=1))                                   # (4, n)
+    ok = ln >= 1e-14                                                      # repeated vertex: no edge
+    t = t / np.where(ok, ln, 1.0)[:, None, :]
+    nv = np.ascontiguousarray(np.asarray(normals, float).T)               # (3, n)
+    nu = np.stack([t[:, 1] * nv[2] - t[:, 2] * nv[1], t[:, 2] * nv[0] - t[:, 0] * nv[2],
+                   t[:, 0] * nv[1] - t[:, 1] * nv[0]], axis=1)            # t x n, in-plane outward
+    nu = np.where(ok[:, None, :], nu, 0.0)                                # skipped edges add nothing
+    return q, ln, nu, nv
+
+
+def _pair_integrals(xx, xy, xz, j, edges):
+    """``I`` and the components of ``grad I`` for field points (xx, xy, xz) (p,) and panels ``j`` (p,)."""
+    q, ln, nu, nv = edges
+    rel = [(q[k, 0][j] - xx, q[k, 1][j] - xy, q[k, 2][j] - xz) for k in range(4)]
+    r = [np.sqrt(a * a + b * b + c * c) for a, b, c in rel]
     pot = 0.0
     gx = 0.0
     gy = 0.0
     gz = 0.0
     for k in range(4):
-        a = quad[k]
-        b = quad[(k + 1) % 4]
-        tx, ty, tz = b[0] - a[0], b[1] - a[1], b[2] - a[2]
-        ln = math.sqrt(tx * tx + ty * ty + tz * tz)
-        if ln < 1e-14:
-            continue
-        tx, ty, tz = tx / ln, ty / ln, tz / ln
-        # nu = t x n
-        nux = ty * normal[2] - tz * normal[1]
-        nuy = tz * normal[0] - tx * normal[2]
-        nuz = tx * normal[1] - ty * normal[0]
-        ra = math.sqrt((a[0] - x[0]) ** 2 + (a[1] - x[1]) ** 2 + (a[2] - x[2]) ** 2)
-        rb = math.sqrt((b[0] - x[0]) ** 2 + (b[1] - x[1]) ** 2 + (b[2] - x[2]) ** 2)
-        den = ra + rb - ln
-        if den < 1e-300:
-            den = 1e-300
-        lk = math.log((ra + rb + ln) / den)
-        dk = (a[0] - x[0]) * nux + (a[1] - x[1]) * nuy + (a[2] - x[2]) * nuz
-        pot += dk * lk
-        gx -= nux * lk
-        gy -= nuy * lk
-        gz -= nuz * lk
-    omega = _tri_solid_angle(x, quad[0], quad[1], quad[2]) + _tri_solid_angle(x, quad[0], quad[2], quad[3])
-    w = ((x[0] - quad[0, 0]) * normal[0] + (x[1] - quad[0, 1]) * normal[1]
-         + (x[2] - quad[0, 2]) * normal[2])
-    pot += w * omega
-    return pot, gx + omega * normal[0], gy + omega * normal[1], gz + omega * normal[2]
+        lnk = ln[k][j]
+        rs = r[k] + r[(k + 1) % 4]
+        lk = np.log((rs + lnk) / np.maximum(rs - lnk, 1e-300))
+        nux, nuy, nuz = nu[k, 0][j], nu[k, 1][j], nu[k, 2][j]
+        ax, ay, az = rel[k]
+        pot = pot + (ax * nux + ay * nuy + az * nuz) * lk
+        gx = gx - nux * lk
+        gy = gy - nuy * lk
+        gz = gz - nuz * lk
+    omega = (_tri_solid_angle(rel[0], rel[1], rel[2], r[0], r[1], r[2])
+             + _tri_solid_angle(rel[0], rel[2], rel[3], r[0], r[2], r[3]))
+    nx, ny, nz = nv[0][j], nv[1][j], nv[2][j]
+    ax, ay, az = rel[0]
+    pot = pot - (ax * nx + ay * ny + az * nz) * omega
+    return pot, gx + omega * nx, gy + omega * ny, gz + omega * nz
 
 
-@njit(cache=True)
+def panel_integrals(x, quad, normal):
+    """Exact ``I`` and ``grad I`` of one flat quadrilateral ``quad`` (4, 3) at the point ``x`` (3,).
+
+    ``normal`` (3,) is the unit right-hand normal of the vertex order; returns ``(I, gx, gy, gz)``
+    (see :func:`panel_integrals_many`).
+    """
+    pot, grad = panel_integrals_many(np.asarray(x, float)[None], np.asarray(quad, float)[None],
+                                     np.asarray(normal, float)[None])
+    return float(pot[0]), float(grad[0, 0]), float(grad[0, 1]), float(grad[0, 2])
+
+
 def influence_matrices(points, field_normals, quads, normals, centroids, areas, diameters, far_ratio):
     """Potential and normal-velocity influence of unit-strength panels on field points.
 
@@ -98,66 +125,35 @@ def influence_matrices(points, field_normals, quads, normals, centroids, areas, 
     pot : (m, n) ``I = int dS / r``; dn : (m, n) ``field_normal . grad_x I``. (The source potential of
     unit density is ``-I / (4 pi)``.)
     """
-    m = points.shape[0]
-    n = quads.shape[0]
-    pot = np.empty((m, n))
-    dn = np.empty((m, n))
-    for i in range(m):
-        x = points[i]
-        fn = field_normals[i]
-        for j in range(n):
-            dx = x[0] - centroids[j, 0]
-            dy = x[1] - centroids[j, 1]
-            dz = x[2] - centroids[j, 2]
-            r2 = dx * dx + dy * dy + dz * dz
-            if r2 > (far_ratio * diameters[j]) ** 2:
-                r = math.sqrt(r2)
-                pot[i, j] = areas[j] / r
-                dn[i, j] = -areas[j] * (fn[0] * dx + fn[1] * dy + fn[2] * dz) / (r2 * r)
-            else:
-                p, gx, gy, gz = panel_integrals(x, quads[j], normals[j])
-                pot[i, j] = p
-                dn[i, j] = fn[0] * gx + fn[1] * gy + fn[2] * gz
+    dx = points[:, 0, None] - centroids[None, :, 0]                      # (m, n)
+    dy = points[:, 1, None] - centroids[None, :, 1]
+    dz = points[:, 2, None] - centroids[None, :, 2]
+    r2 = dx * dx + dy * dy + dz * dz
+    near = r2 <= (far_ratio * diameters[None, :]) ** 2
+    fx, fy, fz = field_normals[:, 0, None], field_normals[:, 1, None], field_normals[:, 2, None]
+    # far field: centroid point source (computed everywhere, the near pairs overwritten below)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        r = np.sqrt(r2)
+        pot = areas[None, :] / r
+        dn = -areas[None, :] * (fx * dx + fy * dy + fz * dz) / (r2 * r)
+    i_all, j_all = np.nonzero(near)
+    edges = _edge_data(quads, normals)
+    for start in range(0, i_all.size, _CHUNK):  # chunks small enough for the CPU caches
+        i = i_all[start:start + _CHUNK]
+        j = j_all[start:start + _CHUNK]
+        p, gx, gy, gz = _pair_integrals(points[i, 0], points[i, 1], points[i, 2], j, edges)
+        pot[i, j] = p
+        dn[i, j] = field_normals[i, 0] * gx + field_normals[i, 1] * gy + field_normals[i, 2] * gz
     return pot, dn
 
 
-@njit(cache=True)
 def dense_solve(a, b):
-    """Solve ``a x = b`` by LU with partial pivoting; ``a`` (n, n) and ``b`` (n, k) are copied.
+    """Solve ``a x = b`` (``a`` (n, n), ``b`` (n, k)) by LU with partial pivoting (LAPACK ``getrf``).
 
-    A plain loop kernel instead of LAPACK: for the few-hundred unknowns here it takes milliseconds on one
-    core, where a threaded BLAS on a busy machine can take a hundred times longer.
+    A singular matrix raises ``ValueError``. The thread count of the BLAS is the user's setting
+    (``OPENBLAS_NUM_THREADS``); for the few hundred unknowns here one thread takes about a millisecond.
     """
-    n = a.shape[0]
-    lu = a.copy()
-    x = b.copy()
-    k = x.shape[1]
-    for c in range(n):
-        p = c
-        big = abs(lu[c, c])
-        for r in range(c + 1, n):
-            if abs(lu[r, c]) > big:
-                big = abs(lu[r, c])
-                p = r
-        if big == 0.0:
-            raise ValueError("singular influence matrix")
-        if p != c:
-            for j in range(n):
-                lu[c, j], lu[p, j] = lu[p, j], lu[c, j]
-            for j in range(k):
-                x[c, j], x[p, j] = x[p, j], x[c, j]
-        inv = 1.0 / lu[c, c]
-        for r in range(c + 1, n):
-            f = lu[r, c] * inv
-            if f != 0.0:
-                for j in range(c + 1, n):
-                    lu[r, j] -= f * lu[c, j]
-                for j in range(k):
-                    x[r, j] -= f * x[c, j]
-    for c in range(n - 1, -1, -1):
-        for j in range(k):
-            s = x[c, j]
-            for q in range(c + 1, n):
-                s -= lu[c, q] * x[q, j]
-            x[c, j] = s / lu[c, c]
-    return x
+    lu, piv = scipy.linalg.lu_factor(a, check_finite=True)
+    if np.any(np.diag(lu) == 0.0):
+        raise ValueError("singular influence matrix")
+    return scipy.linalg.lu_solve((lu, piv), b)
