@@ -99,10 +99,16 @@ def symmetric_influence(geom: PanelGeometry, sign_y: float, sign_z: float | None
                                          float(far_ratio))
         if sign == 1.0 and mirror is _MIRRORS[0]:
             np.fill_diagonal(dn, -2.0 * np.pi)  # limit on the wetted side: dphi/dn = sigma / 2
-        s += sign * pot
-        k += sign * dn
+        if sign > 0.0:
+            s += pot
+            k += dn
+        else:
+            s -= pot
+            k -= dn
     scale = -1.0 / (4.0 * np.pi)
-    return scale * s, scale * k
+    s *= scale
+    k *= scale
+    return s, k
 
 
 @dataclass(frozen=True)

@@ -24,23 +24,15 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg
 
-#: near pairs evaluated per block (the temporaries stay in the CPU caches)
-_CHUNK = 16384
+#: (field point, panel) pairs per block of rows (the temporaries stay in the CPU caches)
+_BLOCK = 16384
+#: exact (near) pairs per call of the closed-form integrals
+_CHUNK = 8192
 
 
-def _tri_solid_angle(a, b, c, na, nb, nc):
-    """Signed solid angle of the triangles (x + a, x + b, x + c) seen from the field points x.
-
-    ``a``, ``b``, ``c``: tuples of the three component arrays of the vertices relative to x; ``na``,
-    ``nb``, ``nc`` their lengths. Degenerate triangles (or x on an edge: numerator 0, denominator
-    <= 0) contribute 0 (Van Oosterom & Strackee 1983).
-    """
-    ax, ay, az = a
-    bx, by, bz = b
-    cx, cy, cz = c
-    num = ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx)
-    den = (na * nb * nc + (ax * bx + ay * by + az * bz) * nc + (ax * cx + ay * cy + az * cz) * nb
-           + (bx * cx + by * cy + bz * cz) * na)
+def _half_angle(num, den):
+    """``2 atan2(num, den)``, the solid angle of a triangle from Van Oosterom & Strackee's (1983)
+    ``tan(Omega / 2) = num / den``; a degenerate triangle (or x on its edge: num 0, den <= 0) gives 0."""
     omega = 2.0 * np.arctan2(num, den)
     omega[(num == 0.0) & (den <= 0.0)] = 0.0
     return omega
@@ -55,12 +47,13 @@ def panel_integrals_many(x, quads, normals):
     replaces it by the one-sided limit it needs.
     """
     idx = np.arange(len(x))
-    pot, gx, gy, gz = _pair_integrals(x[:, 0], x[:, 1], x[:, 2], idx, _edge_data(quads, normals))
+    pot, gx, gy, gz = _pair_integrals(x[:, 0], x[:, 1], x[:, 2], None, idx, _edge_data(quads, normals))
     return pot, np.stack([gx, gy, gz], axis=-1)
 
 
 def _edge_data(quads, normals):
-    """Per-panel data of the four edges: vertices (4, 3, n), lengths (4, n), ``nu`` (4, 3, n), normals."""
+    """Per-panel data: vertices (4, 3, n), edge lengths (4, n), ``nu`` (4, 3, n), normals (3, n), twice
+    the triangle areas."""
     q = np.ascontiguousarray(np.transpose(quads, (1, 2, 0)))             # (4, 3, n)
     t = np.roll(q, -1, axis=0) - q                                        # edge k: vertex k -> k + 1
     ln = np.sqrt(np.sum(t * t, axis=1))                                   # (4, n)
@@ -70,34 +63,55 @@ def _edge_data(quads, normals):
     nu = np.stack([t[:, 1] * nv[2] - t[:, 2] * nv[1], t[:, 2] * nv[0] - t[:, 0] * nv[2],
                    t[:, 0] * nv[1] - t[:, 1] * nv[0]], axis=1)            # t x n, in-plane outward
     nu = np.where(ok[:, None, :], nu, 0.0)                                # skipped edges add nothing
-    return q, ln, nu, nv
+    # twice the signed areas of the triangles (0, 1, 2) and (0, 2, 3): the triple product of
+    # Van Oosterom & Strackee's numerator is -2 A w for a flat panel (w the height of x above it)
+    e1, e2, e3 = q[1] - q[0], q[2] - q[0], q[3] - q[0]
+    twice = [np.sum(np.stack([u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                              u[0] * v[1] - u[1] * v[0]]) * nv, axis=0) for u, v in ((e1, e2), (e2, e3))]
+    return q, ln, nu, nv, twice
 
 
-def _pair_integrals(xx, xy, xz, j, edges):
-    """``I`` and the components of ``grad I`` for field points (xx, xy, xz) (p,) and panels ``j`` (p,)."""
-    q, ln, nu, nv = edges
+def _pair_integrals(xx, xy, xz, fn, j, edges):
+    """``I`` and ``fn . grad I`` for field points (xx, xy, xz) (p,), directions ``fn`` (p, 3) and
+    panels ``j`` (p,); ``fn`` None: ``I`` and the three components of ``grad I``."""
+    q, ln, nu, nv, twice = edges
     rel = [(q[k, 0][j] - xx, q[k, 1][j] - xy, q[k, 2][j] - xz) for k in range(4)]
     r = [np.sqrt(a * a + b * b + c * c) for a, b, c in rel]
+    lks = []
     pot = 0.0
-    gx = 0.0
-    gy = 0.0
-    gz = 0.0
     for k in range(4):
         lnk = ln[k][j]
         rs = r[k] + r[(k + 1) % 4]
         lk = np.log((rs + lnk) / np.maximum(rs - lnk, 1e-300))
-        nux, nuy, nuz = nu[k, 0][j], nu[k, 1][j], nu[k, 2][j]
         ax, ay, az = rel[k]
-        pot = pot + (ax * nux + ay * nuy + az * nuz) * lk
-        gx = gx - nux * lk
-        gy = gy - nuy * lk
-        gz = gz - nuz * lk
-    omega = (_tri_solid_angle(rel[0], rel[1], rel[2], r[0], r[1], r[2])
-             + _tri_solid_angle(rel[0], rel[2], rel[3], r[0], r[2], r[3]))
+        pot = pot + (ax * nu[k, 0][j] + ay * nu[k, 1][j] + az * nu[k, 2][j]) * lk
+        lks.append(lk)
     nx, ny, nz = nv[0][j], nv[1][j], nv[2][j]
     ax, ay, az = rel[0]
-    pot = pot - (ax * nx + ay * ny + az * nz) * omega
-    return pot, gx + omega * nx, gy + omega * ny, gz + omega * nz
+    w = -(ax * nx + ay * ny + az * nz)                     # height of x above the panel's plane
+    dots = {}
+    for u, v in ((0, 1), (0, 2), (1, 2), (0, 3), (2, 3)):
+        (ux, uy, uz), (vx, vy, vz) = rel[u], rel[v]
+        dots[u, v] = ux * vx + uy * vy + uz * vz
+    r0, r1, r2, r3 = r
+    omega = (_half_angle(-twice[0][j] * w,
+                         r0 * r1 * r2 + dots[0, 1] * r2 + dots[0, 2] * r1 + dots[1, 2] * r0)
+             + _half_angle(-twice[1][j] * w,
+                           r0 * r2 * r3 + dots[0, 2] * r3 + dots[0, 3] * r2 + dots[2, 3] * r0))
+    pot = pot + w * omega
+    if fn is None:
+        grads = []
+        for c, nc in enumerate((nx, ny, nz)):
+            g = omega * nc
+            for k in range(4):
+                g = g - nu[k, c][j] * lks[k]
+            grads.append(g)
+        return (pot, *grads)
+    fx, fy, fz = fn[:, 0], fn[:, 1], fn[:, 2]
+    d = omega * (fx * nx + fy * ny + fz * nz)
+    for k in range(4):
+        d = d - (fx * nu[k, 0][j] + fy * nu[k, 1][j] + fz * nu[k, 2][j]) * lks[k]
+    return pot, d
 
 
 def panel_integrals(x, quad, normal):
@@ -125,25 +139,45 @@ def influence_matrices(points, field_normals, quads, normals, centroids, areas, 
     pot : (m, n) ``I = int dS / r``; dn : (m, n) ``field_normal . grad_x I``. (The source potential of
     unit density is ``-I / (4 pi)``.)
     """
-    dx = points[:, 0, None] - centroids[None, :, 0]                      # (m, n)
-    dy = points[:, 1, None] - centroids[None, :, 1]
-    dz = points[:, 2, None] - centroids[None, :, 2]
-    r2 = dx * dx + dy * dy + dz * dz
-    near = r2 <= (far_ratio * diameters[None, :]) ** 2
-    fx, fy, fz = field_normals[:, 0, None], field_normals[:, 1, None], field_normals[:, 2, None]
-    # far field: centroid point source (computed everywhere, the near pairs overwritten below)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        r = np.sqrt(r2)
-        pot = areas[None, :] / r
-        dn = -areas[None, :] * (fx * dx + fy * dy + fz * dz) / (r2 * r)
-    i_all, j_all = np.nonzero(near)
+    m, n = points.shape[0], centroids.shape[0]
+    points = np.ascontiguousarray(points, dtype=float)
+    field_normals = np.ascontiguousarray(field_normals, dtype=float)
+    centroids = np.ascontiguousarray(centroids, dtype=float)
+    pot = np.empty((m, n))
+    dn = np.empty((m, n))
     edges = _edge_data(quads, normals)
-    for start in range(0, i_all.size, _CHUNK):  # chunks small enough for the CPU caches
+    ct = np.ascontiguousarray(centroids.T)
+    cc = np.einsum("ni,ni->n", centroids, centroids)
+    pp = np.einsum("mi,mi->m", points, points)
+    fp = np.einsum("mi,mi->m", field_normals, points)
+    reach2 = (far_ratio * np.asarray(diameters, float)) ** 2
+    # candidates for the exact integrals: |x - c|^2 from the expansion (rounding ~1e-16 |x|^2) with a
+    # margin, then decided on the differences (the same pairs as the direct distance would pick)
+    margin = reach2 * (1.0 + 1e-9) + 1e-12 * (pp.max(initial=0.0) + cc.max(initial=0.0))
+    rows = max(1, _BLOCK // max(n, 1))
+    near_i, near_j = [np.empty(0, int)], [np.empty(0, int)]
+    for r0 in range(0, m, rows):  # blocks of rows small enough for the CPU caches
+        r1 = min(m, r0 + rows)
+        r2 = pp[r0:r1, None] + cc - 2.0 * (points[r0:r1] @ ct)
+        # far field: the centroid point source (everywhere; the near pairs overwritten below)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            r = np.sqrt(r2)
+            pot[r0:r1] = areas / r
+            dn[r0:r1] = areas * (field_normals[r0:r1] @ ct - fp[r0:r1, None]) / (r2 * r)
+        i, j = np.nonzero(r2 <= margin)
+        near_i.append(i + r0)
+        near_j.append(j)
+    i_all = np.concatenate(near_i)
+    j_all = np.concatenate(near_j)
+    d = points[i_all] - centroids[j_all]
+    keep = np.einsum("pi,pi->p", d, d) <= reach2[j_all]
+    i_all, j_all = i_all[keep], j_all[keep]
+    for start in range(0, i_all.size, _CHUNK):  # the exact integrals, a block of pairs at a time
         i = i_all[start:start + _CHUNK]
         j = j_all[start:start + _CHUNK]
-        p, gx, gy, gz = _pair_integrals(points[i, 0], points[i, 1], points[i, 2], j, edges)
+        p, d = _pair_integrals(points[i, 0], points[i, 1], points[i, 2], field_normals[i], j, edges)
         pot[i, j] = p
-        dn[i, j] = field_normals[i, 0] * gx + field_normals[i, 1] * gy + field_normals[i, 2] * gz
+        dn[i, j] = d
     return pot, dn
 
 
