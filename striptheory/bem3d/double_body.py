@@ -26,7 +26,6 @@ import numpy as np
 from striptheory.bem3d.kernels import dense_solve, influence_matrices
 from striptheory.bem3d.mesh import PanelMesh, hull_panel_mesh
 from striptheory.errors import InputError
-from striptheory.interrupts import compiled_section
 
 #: Reflections of the field points for the images of the quarter: identity, y -> -y, z -> -z, both.
 _MIRRORS = (np.array([1.0, 1.0, 1.0]), np.array([1.0, -1.0, 1.0]), np.array([1.0, 1.0, -1.0]),
@@ -93,10 +92,9 @@ def symmetric_influence(geom: PanelGeometry, sign_y: float, sign_z: float | None
     s = np.zeros((n, n))
     k = np.zeros((n, n))
     for mirror, sign in mirrors:
-        with compiled_section():
-            pot, dn = influence_matrices(geom.centroids * mirror, geom.normals * mirror, geom.quads,
-                                         geom.normals, geom.centroids, geom.areas, geom.diameters,
-                                         float(far_ratio))
+        pot, dn = influence_matrices(geom.centroids * mirror, geom.normals * mirror, geom.quads,
+                                     geom.normals, geom.centroids, geom.areas, geom.diameters,
+                                     float(far_ratio))
         if sign == 1.0 and mirror is _MIRRORS[0]:
             np.fill_diagonal(dn, -2.0 * np.pi)  # limit on the wetted side: dphi/dn = sigma / 2
         if sign > 0.0:
@@ -163,8 +161,7 @@ def mesh_added_mass(mesh: PanelMesh, x_ref: float, rho: float, *, double_body: b
     xr = g.centroids[:, 0] - x_ref
     n6 = xr * ny - g.centroids[:, 1] * nx
     s_sym, k_sym = symmetric_influence(g, 1.0, sign_z, far_ratio)
-    with compiled_section():
-        phi1 = (s_sym @ dense_solve(k_sym, nx[:, None]))[:, 0]
+    phi1 = (s_sym @ dense_solve(k_sym, nx[:, None]))[:, 0]
     # port half -> both sides: factor 2 (the products phi_j n_i are even in y for these pairs)
     w = -2.0 * rho * g.areas
     m11 = float(np.sum(w * phi1 * nx))
@@ -173,8 +170,7 @@ def mesh_added_mass(mesh: PanelMesh, x_ref: float, rho: float, *, double_body: b
         nan = float("nan")
         return DoubleBodyAddedMass(m11, nan, nan, nan, nan, float(x_ref), volume, int(g.areas.size), mesh)
     s_anti, k_anti = symmetric_influence(g, -1.0, sign_z, far_ratio)
-    with compiled_section():
-        phi_a = s_anti @ dense_solve(k_anti, np.column_stack([ny, n6]))
+    phi_a = s_anti @ dense_solve(k_anti, np.column_stack([ny, n6]))
     m22 = float(np.sum(w * phi_a[:, 0] * ny))
     m26 = float(np.sum(w * phi_a[:, 1] * ny))
     m62 = float(np.sum(w * phi_a[:, 0] * n6))
