@@ -15,7 +15,7 @@ import time
 from collections.abc import Iterable, Iterator
 
 #: typical first compilation of the 2-D section kernels on one core (README, benchmarks) [s]
-TYPICAL_COMPILE_SECONDS = 15
+TYPICAL_COMPILE_SECONDS = 10
 
 
 def cold_kernels(kernels: Iterable) -> list[str]:
