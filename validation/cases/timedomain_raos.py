@@ -12,8 +12,12 @@ linear drift). Frequencies whose encounter frequencies lie closer than ``MIN_SEP
 seas) or below ``MIN_ENCOUNTER`` (where the RAO is not a steady response) or below the radiation
 grid (the reference would extrapolate the coefficients; following seas at speed) are left out and
 counted. At speed the radiation dataset is computed on the default grid's frequencies taken as
-encounter frequencies (a grid reaching down to 0.1 rad/s was tried: with it no heading keeping of
-120, 60 or 30 s stabilised the Series 60 at Fn 0.2, +0.034 1/s, a sway-yaw mode; not understood).
+encounter frequencies and two more below them, down to 0.75 x the lowest (``radiation_grid``: data
+under the lowest judged encounter frequency for the fit and the kernel; those points are not judged)
+(a grid reaching down to 0.1 rad/s was tried: with it no unfiltered heading
+keeping of 120, 60 or 30 s stabilised the Series 60 at Fn 0.2, +0.034 1/s, a sway-yaw mode; with the
+filtered autopilot a grid extended to 0.5 x its lowest frequency passes there, but it does not fix the
+S-175 beam-sea yaw at the bottom of the grid: docs/timedomain.md, h12m).
 
 Duration per condition: the start-up ramp (``simulate.default_ramp_time``), then the decay time to
 0.2 % of the least damped restored mode (``ln 500 / (zeta omega_n)``, zeta and omega_n from the
@@ -58,6 +62,10 @@ MIN_ENCOUNTER = 0.15
 FIT_WINDOW = 400.0
 MAX_DURATION = 3000.0
 HEADING_KEEPING = "auto"  # at speed: the filtered autopilot, else the slowest of 120, 60, 30 s
+#: at speed the radiation grid reaches below the waves' lowest (encounter) frequency: this many points
+#: down to ``RADIATION_LOW_FACTOR`` x the lowest, then the waves' frequencies (radiation_grid)
+RADIATION_LOW_POINTS = 2
+RADIATION_LOW_FACTOR = 0.75
 
 
 def peak_frequencies(omega, rao_abs, n=5):
@@ -65,6 +73,17 @@ def peak_frequencies(omega, rao_abs, n=5):
     k = int(np.argmax(rao_abs))
     lo = min(max(k - n // 2, 0), max(len(omega) - n, 0))
     return np.asarray(omega[lo:lo + n], dtype=float)
+
+
+def radiation_grid(omega):
+    """Encounter frequencies of the radiation dataset at speed: the wave grid ``omega`` (its coefficients
+    unchanged, so the reference is the same) and ``RADIATION_LOW_POINTS`` points below it, evenly spaced
+    from ``RADIATION_LOW_FACTOR`` x its lowest: data for the fit and the kernel under the lowest judged
+    encounter frequency, which is otherwise the bottom of the grid (docs/timedomain.md, h12m; 0.5 x made
+    the S-175 at Fn 0.3 unstable in beam seas)."""
+    w = np.sort(np.asarray(omega, dtype=float))
+    low = np.linspace(RADIATION_LOW_FACTOR * w[0], w[0], RADIATION_LOW_POINTS + 1)[:-1]
+    return np.concatenate([low, w])
 
 
 def harmonic_amplitudes(time, signal, omegas, t_start):
@@ -130,7 +149,9 @@ def _condition(sim, seastate, model, ds, sub, w, beta, u, method, roll_damping, 
     freqs = np.unique(np.concatenate([peak_frequencies(w, np.abs(rao[:, d])) for d in modes]))
     we = np.asarray(model.encounter_frequency(freqs, beta), dtype=float)
     keep, used = [], []
-    lowest = max(MIN_ENCOUNTER, float(model.radiation_omega.min()))  # the reference needs the data there
+    # the reference needs the data there (the wave grid: the points the radiation grid adds below it
+    # are not judged)
+    lowest = max(MIN_ENCOUNTER, float(np.min(w)), float(model.radiation_omega.min()))
     for k in np.argsort(we):
         if we[k] < lowest or any(abs(we[k] - x) < MIN_SEPARATION for x in used):
             continue
@@ -224,7 +245,8 @@ def run(outdir: Path) -> CaseResult:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
                 ds = compute_rao(hull, wave_direction=np.radians(HEADINGS), forward_speed=[u])
-                rad = radiation_dataset(hull, omega=ds["omega"].values, forward_speed=u) if u > 0 else None
+                rad = radiation_dataset(hull, omega=radiation_grid(ds["omega"].values),
+                                        forward_speed=u) if u > 0 else None
             model = sim.CumminsModel.from_dataset(ds, radiation=rad)
             w = np.asarray(ds.omega.values, dtype=float)
             peak = np.max(np.abs(ds["RAO"].isel(forward_speed=0).transpose(
