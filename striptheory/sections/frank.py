@@ -50,36 +50,44 @@ LID_BLEND = 0.5
 def _wave_rows(py, pz, kk, s, vy, vz, lid_y, n_lid, fh, eh, lh, fm, em, lm, fl, el, ll, fml, eml, lml):
     """Wave-part influence (potential, y- and z-gradient; complex) of all unknowns on field point P."""
     n = vy.size - 1
-    nu = n + n_lid
-    pot = np.zeros(nu, dtype=np.complex128)
-    gy = np.zeros(nu, dtype=np.complex128)
-    gz = np.zeros(nu, dtype=np.complex128)
     wave_vertex_values(py, pz, vy, vz, kk, fh, eh, lh)
     wave_vertex_values(py, pz, -vy, vz, kk, fm, em, lm)
-    for j in range(n):
-        dy = vy[j + 1] - vy[j]
-        dz = vz[j + 1] - vz[j]
-        ln = math.hypot(dy, dz)
-        c = complex(dz / ln, -dy / ln)
-        cm = complex(dz / ln, dy / ln)
-        a = wave_panel(fh[j], fh[j + 1], eh[j], eh[j + 1], lh[j], lh[j + 1], c, kk)
-        b = wave_panel(fm[j], fm[j + 1], em[j], em[j + 1], lm[j], lm[j + 1], cm, kk)
-        pot[j] = complex(a[0] + s * b[0], a[1] + s * b[1])
-        gy[j] = complex(a[2] + s * b[2], a[3] + s * b[3])
-        gz[j] = complex(a[4] + s * b[4], a[5] + s * b[5])
     if n_lid > 0:
         zl = np.zeros(lid_y.size)
         wave_vertex_values(py, pz, lid_y, zl, kk, fl, el, ll)
         wave_vertex_values(py, pz, -lid_y, zl, kk, fml, eml, lml)
-        c = complex(0.0, -1.0)
-        cm = complex(0.0, 1.0)
-        for j in range(n_lid):
-            a = wave_panel(fl[j], fl[j + 1], el[j], el[j + 1], ll[j], ll[j + 1], c, kk)
-            b = wave_panel(fml[j], fml[j + 1], eml[j], eml[j + 1], lml[j], lml[j + 1], cm, kk)
-            pot[n + j] = complex(a[0] + s * b[0], a[1] + s * b[1])
-            gy[n + j] = complex(a[2] + s * b[2], a[3] + s * b[3])
-            gz[n + j] = complex(a[4] + s * b[4], a[5] + s * b[5])
-    return pot, gy, gz
+    rows = np.empty((1, 3, n + n_lid), dtype=np.complex128)
+    wave_panel_rows(vy, vz, n_lid, kk, fh, eh, lh, fm, em, lm, fl, el, ll, fml, eml, lml, s, False, rows)
+    return rows[0, 0], rows[0, 1], rows[0, 2]
+
+
+@njit(cache=True)
+def wave_panel_rows(vy, vz, n_lid, kk, fh, eh, lh, fm, em, lm, fl, el, ll, fml, eml, lml, s, both, rows):
+    """The panel integrals of the wave part from the vertex values (``fh, eh, lh`` of the hull panels,
+    ``fm, em, lm`` of their mirrors, ``fl ...`` and ``fml ...`` of the lid panels and their mirrors, as
+    :func:`striptheory.sections.green.wave_vertex_values` gives them): ``rows[0, r, j]`` (r: potential,
+    d/dy, d/dz) of the parity ``s``, or with ``both`` the symmetric (s = +1) in ``rows[0]`` and the
+    antisymmetric (s = -1) in ``rows[1]``."""
+    n = vy.size - 1
+    for j in range(n + n_lid):
+        if j < n:
+            dy = vy[j + 1] - vy[j]
+            dz = vz[j + 1] - vz[j]
+            ln = math.hypot(dy, dz)
+            c = complex(dz / ln, -dy / ln)
+            cm = complex(dz / ln, dy / ln)
+            a = wave_panel(fh[j], fh[j + 1], eh[j], eh[j + 1], lh[j], lh[j + 1], c, kk)
+            b = wave_panel(fm[j], fm[j + 1], em[j], em[j + 1], lm[j], lm[j + 1], cm, kk)
+        else:
+            i = j - n
+            a = wave_panel(fl[i], fl[i + 1], el[i], el[i + 1], ll[i], ll[i + 1], complex(0.0, -1.0), kk)
+            b = wave_panel(fml[i], fml[i + 1], eml[i], eml[i + 1], lml[i], lml[i + 1], complex(0.0, 1.0), kk)
+        for r in range(3):
+            if both:
+                rows[0, r, j] = complex(a[2 * r] + b[2 * r], a[2 * r + 1] + b[2 * r + 1])
+                rows[1, r, j] = complex(a[2 * r] - b[2 * r], a[2 * r + 1] - b[2 * r + 1])
+            else:
+                rows[0, r, j] = complex(a[2 * r] + s * b[2 * r], a[2 * r + 1] + s * b[2 * r + 1])
 
 
 @njit(cache=True)

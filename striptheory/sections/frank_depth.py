@@ -36,9 +36,16 @@ import math
 import numpy as np
 from numba import njit
 
-from striptheory.sections.frank import _wave_rows, hull_row, lid_row, panel_frame, wave_row_buffers
+from striptheory.sections.frank import (
+    _wave_rows,
+    hull_row,
+    lid_row,
+    panel_frame,
+    wave_panel_rows,
+    wave_row_buffers,
+)
 from striptheory.sections.frank_fast import lid_weight, rankine_hull
-from striptheory.sections.green import expe1_fast, expe1_table, log_cut_positive, rankine_segment, wave_panel
+from striptheory.sections.green import expe1_fast, expe1_table, log_cut_positive, rankine_segment
 from striptheory.sections.green_finite_depth import (
     N_FACTORS,
     N_MODES,
@@ -148,32 +155,13 @@ def _wave_rows_both(py, pz, kk, vy, vz, lid_y, n_lid, table, fh, eh, lh, fm, em,
     once (the vertex values of the panels and of their mirrors are shared; exp(W) E1(W) from the node
     ``table`` of :func:`striptheory.sections.green.expe1_table`): ``rows`` (2, 3, n + n_lid) complex,
     overwritten (s = +1 then -1; potential, d/dy, d/dz)."""
-    n = vy.size - 1
     _vertex_values_fast(py, pz, vy, vz, kk, table, fh, eh, lh)
     _vertex_values_fast(py, pz, -vy, vz, kk, table, fm, em, lm)
-    for j in range(n):
-        dy = vy[j + 1] - vy[j]
-        dz = vz[j + 1] - vz[j]
-        ln = math.hypot(dy, dz)
-        c = complex(dz / ln, -dy / ln)
-        cm = complex(dz / ln, dy / ln)
-        a = wave_panel(fh[j], fh[j + 1], eh[j], eh[j + 1], lh[j], lh[j + 1], c, kk)
-        b = wave_panel(fm[j], fm[j + 1], em[j], em[j + 1], lm[j], lm[j + 1], cm, kk)
-        for r in range(3):
-            rows[0, r, j] = complex(a[2 * r] + b[2 * r], a[2 * r + 1] + b[2 * r + 1])
-            rows[1, r, j] = complex(a[2 * r] - b[2 * r], a[2 * r + 1] - b[2 * r + 1])
     if n_lid > 0:
         zl = np.zeros(lid_y.size)
         _vertex_values_fast(py, pz, lid_y, zl, kk, table, fl, el, ll)
         _vertex_values_fast(py, pz, -lid_y, zl, kk, table, fml, eml, lml)
-        c = complex(0.0, -1.0)
-        cm = complex(0.0, 1.0)
-        for j in range(n_lid):
-            a = wave_panel(fl[j], fl[j + 1], el[j], el[j + 1], ll[j], ll[j + 1], c, kk)
-            b = wave_panel(fml[j], fml[j + 1], eml[j], eml[j + 1], lml[j], lml[j + 1], cm, kk)
-            for r in range(3):
-                rows[0, r, n + j] = complex(a[2 * r] + b[2 * r], a[2 * r + 1] + b[2 * r + 1])
-                rows[1, r, n + j] = complex(a[2 * r] - b[2 * r], a[2 * r + 1] - b[2 * r + 1])
+    wave_panel_rows(vy, vz, n_lid, kk, fh, eh, lh, fm, em, lm, fl, el, ll, fml, eml, lml, 1.0, True, rows)
 
 
 @njit(cache=True)
