@@ -182,8 +182,9 @@ def test_kernel_expe1_against_scipy(scale):
 def test_rank_one_solve_against_a_direct_complex_solve(case, weight):
     # (R + i u v^T) sigma = b by one real LU and Sherman-Morrison, or the LU of the whole system where R is
     # (near-)singular; potentials (P + i up v^T) sigma and far-field sums hf v^T sigma, as the blend
-    # (1 - weight) plain (the leading n x n block) + weight lid (all m unknowns), even and odd problems
-    from striptheory.sections.frank_fast import _solve_block
+    # (1 - weight) plain (the leading n x n block) + weight lid (all m unknowns), even and odd problems;
+    # the systems the compiled solve leaves out (R near-singular) by the Python fallback
+    from striptheory.sections.frank_fast import _solve_block, _solve_fallback
 
     rng = np.random.default_rng(11)
     m, n, nr = 9, 7, 2  # 7 hull rows, 2 lid rows (zero right-hand side there)
@@ -209,8 +210,13 @@ def test_rank_one_solve_against_a_direct_complex_solve(case, weight):
     phi_a = np.zeros((1, n, nr), dtype=complex)
     h_s = np.zeros((1, nr), dtype=complex)
     h_a = np.zeros((1, nr), dtype=complex)
-    _solve_block(n, np.array([kk]), rhs[None], rhs_a[None], 0, 1, np.array([weight]), mats, phi_s, phi_a,
-                 h_s, h_a)
+    fallback = np.zeros((1, 4), dtype=bool)
+    args = (n, np.array([kk]), rhs[None], rhs_a[None], 0)
+    _solve_block(*args, 1, np.array([weight]), mats, phi_s, phi_a, h_s, h_a, fallback)
+    # the random case is solved by the rank-one update; the (near-)singular R (all m unknowns: the lid
+    # systems) is left out
+    assert not fallback.any() if case == "random" else (weight == 0.0 or fallback[0, 2:].any())
+    _solve_fallback(*args, np.array([weight]), mats, phi_s, phi_a, h_s, h_a, fallback)
 
     def direct(b_port, hf):
         phi_ref = np.zeros((n, nr), dtype=complex)

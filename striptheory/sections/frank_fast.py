@@ -581,11 +581,15 @@ def frank_fast_frequencies(geometry, n, lid_on, lid_full, kks, rhs_s, rhs_a, tab
     mats = (np.empty((b, nf, nf)), np.empty((b, nf, nf)), np.empty((b, n, nf)), np.empty((b, n, nf)),
             np.empty((b, nf)), np.empty((b, nf)), np.empty((b, n)), np.empty((b, n)),
             np.empty((b, nf)), np.empty((b, nf)))
+    fallback = np.zeros((b, 4), dtype=np.bool_)
     tflat = table.view(np.float64).ravel()  # (levels, nodes, nodes, order + 1, re / im), a view
     for start in range(lo, hi, b):
         stop = min(hi, start + b)
         _assemble_block(geometry, n, lid_on, lid_full, kks, tflat, start, stop, weight, mats)
-        _solve_block(n, kks, rhs_s, rhs_a, start, stop, weight, mats, phi_s, phi_a, h_s, h_a)
+        _solve_block(n, kks, rhs_s, rhs_a, start, stop, weight, mats, phi_s, phi_a, h_s, h_a, fallback)
+        if fallback.any():
+            _solve_fallback(n, kks, rhs_s, rhs_a, start, weight, mats, phi_s, phi_a, h_s, h_a, fallback)
+            fallback[:] = False
 
 
 @njit(cache=True, nogil=True)
@@ -680,7 +684,7 @@ def _assemble_block(geometry, n, lid_on, lid_full, kks, tflat, lo, hi, weight, m
 
 
 @njit(cache=True, nogil=True)
-def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, h_a):
+def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, h_a, fallback):
     """Solve the systems that :func:`_assemble_block` left in ``mats`` for the wave numbers
     ``kks[lo:hi]`` (plain and/or lid solution by ``weight``, even and odd) and add the potentials and
     far-field coefficients to rows ``lo:hi`` of the outputs.
@@ -692,23 +696,20 @@ def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, 
     separable ``-2 pi i Re exp(K w)``. By Sherman-Morrison, with x = R^-1 b and y = R^-1 u (one real LU,
     1 + 2 n_r real right-hand sides, the rows of ``xr``): ``t = v^T sigma = v^T x / (1 + i v^T y)``,
     ``sigma = x - i y t``. Where R is near-singular (the standing-wave problem of the section has a
-    solution at this wave number) x and y t grow and cancel: if ``(|x| + |y t|) / |sigma| > GROWTH_MAX``
-    the whole complex system is factored instead, in its real form ``[[R, -S], [S, R]]`` with
-    ``S = u v^T`` (the same LU, :func:`lu_factor_real`, on 2 m unknowns: no complex LU to compile; the
-    singular values are those of the complex matrix), so the result keeps the accuracy of a direct
-    solve. Its work space (allocated here, per call): ``work`` (m, m), ``piv`` (2 m,), ``xr`` (1 + 2 n_r, m),
-    ``sig`` (n_r, 2 m) and ``cwork`` (2 m, 2 m), all real.
+    solution at this wave number) x and y t grow and cancel: if ``(|x| + |y t|) / |sigma| > GROWTH_MAX``,
+    or R is exactly singular, the system is not added here but marked in ``fallback[w - lo, q]``
+    (q = 0, 1 plain even / odd, 2, 3 lid even / odd) for :func:`_solve_fallback`, which solves the
+    complex system as a whole (about 1 in 300 systems: keeping that rare path out of the compiled code
+    saves its compilation). Work space (allocated here, per call): ``work`` (m, m), ``piv`` (m,),
+    ``xr`` (1 + 2 n_r, m), all real.
     """
     rm_s, rm_a, pm_s, pm_a, uu_s, uu_a, uup_s, uup_a, vv_s, vv_a = mats
     nf = rm_s.shape[1]
     nrs = rhs_s.shape[2]
     nra = rhs_a.shape[2]
     work = np.empty((nf, nf))
-    cwork = np.empty((2 * nf, 2 * nf))  # the real form of the complex system (fallback)
-    piv = np.empty(2 * nf, dtype=np.int64)
+    piv = np.empty(nf, dtype=np.int64)
     xr = np.empty((1 + 2 * max(nrs, nra), nf))
-    sig_s = np.empty((nrs, 2 * nf))
-    sig_a = np.empty((nra, 2 * nf))
     for w in range(lo, hi):
         kk = kks[w]
         x = weight[w]
@@ -732,7 +733,6 @@ def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, 
             up = uup_s[blk] if even else uup_a[blk]
             rhs = rs if even else ra
             hf = hf_s if even else hf_a
-            sig = sig_s if even else sig_a
             phi_out = phi_s[w] if even else phi_a[w]
             h_out = h_s[w] if even else h_a[w]
             nr = rhs.shape[1]
@@ -742,7 +742,9 @@ def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, 
                 ri = rmat[i, :m]
                 for j in range(m):
                     wi[j] = ri[j]
-            direct = not lu_factor_real(work, m, piv)  # R exactly singular: the complex system below
+            if not lu_factor_real(work, m, piv):  # R exactly singular: the complex system, in Python
+                fallback[blk, q] = True
+                continue
             for i in range(m):
                 xr[0, i] = u[i]
             for r in range(nr):
@@ -750,15 +752,15 @@ def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, 
                     b = rhs[i, r] if i < n else 0j
                     xr[2 * r + 1, i] = b.real
                     xr[2 * r + 2, i] = b.imag
-            if not direct:
-                lu_solve_real(work, m, piv, xr, nb)
+            lu_solve_real(work, m, piv, xr, nb)
             vm = v[:m]
             y = xr[0, :m]
             vy = _dot(vm, y)
             ymax = 0.0
             for j in range(m):
                 ymax = max(ymax, abs(y[j]))
-            for r in range(nr if not direct else 0):
+            grown = False
+            for r in range(nr):
                 xa = xr[2 * r + 1, :m]
                 xb = xr[2 * r + 2, :m]
                 t = complex(_dot(vm, xa), _dot(vm, xb)) / complex(1.0, vy)
@@ -773,34 +775,10 @@ def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, 
                     xa[j] = sr
                     xb[j] = si
                 if xmax + ymax * (abs(t.real) + abs(t.imag)) > GROWTH_MAX * smax:
-                    direct = True
-            if direct:  # the complex system R + i u v^T as a whole, real form [[R, -S], [S, R]], S = u v^T
-                m2 = 2 * m
-                for i in range(m):
-                    ui = u[i]
-                    wa = cwork[i, :m2]
-                    wb = cwork[m + i, :m2]
-                    ri = rmat[i, :m]
-                    for j in range(m):
-                        s_ = ui * v[j]
-                        wa[j] = ri[j]
-                        wa[m + j] = -s_
-                        wb[j] = s_
-                        wb[m + j] = ri[j]
-                singular = not lu_factor_real(cwork, m2, piv)
-                if singular:
-                    raise ZeroDivisionError("singular Frank system")
-                for r in range(nr):
-                    xs = sig[r, :m2]
-                    for i in range(m):
-                        b = rhs[i, r] if i < n else 0j
-                        xs[i] = b.real
-                        xs[m + i] = b.imag
-                lu_solve_real(cwork, m2, piv, sig, nr)
-                for r in range(nr):
-                    for j in range(m):
-                        xr[2 * r + 1, j] = sig[r, j]
-                        xr[2 * r + 2, j] = sig[r, m + j]
+                    grown = True
+            if grown:
+                fallback[blk, q] = True
+                continue
             for r in range(nr):
                 sa = xr[2 * r + 1, :m]
                 sb = xr[2 * r + 2, :m]
@@ -810,6 +788,35 @@ def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, 
                     pi_ = pmat[i, :m]
                     phi_out[i, r] += c * complex(_dot(pi_, sa) - up[i] * t.imag,
                                                  _dot(pi_, sb) + up[i] * t.real)
+
+
+def _solve_fallback(n, kks, rhs_s, rhs_a, lo, weight, mats, phi_s, phi_a, h_s, h_a, fallback):
+    """The systems that :func:`_solve_block` marked in ``fallback`` (its real part R near-singular),
+    solved as complex systems ``(R + i u v^T) sigma = b`` by ``np.linalg.solve`` (LAPACK's LU with
+    partial pivoting: the accuracy of a direct solve) and added to the outputs as there."""
+    rm_s, rm_a, pm_s, pm_a, uu_s, uu_a, uup_s, uup_a, vv_s, vv_a = mats
+    nf = rm_s.shape[1]
+    for blk, q in zip(*np.nonzero(fallback), strict=True):
+        w = lo + int(blk)
+        x = weight[w]
+        m = n if q < 2 else nf
+        c = 1.0 - x if q < 2 else x
+        even = q % 2 == 0
+        rmat, u, v, pmat, up = ((rm_s, uu_s, vv_s, pm_s, uup_s) if even else (rm_a, uu_a, vv_a, pm_a, uup_a))
+        rhs = (rhs_s if even else rhs_a)
+        rhs = rhs[w if rhs.shape[0] > 1 else 0]
+        hf = complex(0.0, -2.0 * TWO_PI / kks[w]) if even else complex(2.0 * TWO_PI / kks[w], 0.0)
+        vm = v[blk, :m]
+        a = rmat[blk, :m, :m] + 1j * np.outer(u[blk, :m], vm)
+        b = np.zeros((m, rhs.shape[1]), dtype=complex)
+        b[:n] = rhs
+        try:
+            sig = np.linalg.solve(a, b)
+        except np.linalg.LinAlgError:
+            raise ZeroDivisionError("singular Frank system") from None
+        t = vm @ sig
+        (h_s if even else h_a)[w] += c * (hf * t)
+        (phi_s if even else phi_a)[w] += c * (pmat[blk, :, :m] @ sig + 1j * np.outer(up[blk], t))
 
 
 def frank_fast_kernel(vy, vz, curv, lid_y, lid_on, lid_full, kks, rhs_s, rhs_a, table):
