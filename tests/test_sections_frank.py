@@ -344,14 +344,27 @@ def test_default_panelling_within_half_a_percent_of_every_curve_peak_on_lewis_fo
 
 
 def test_rankine_matrices_of_both_parities_in_one_pass_equal_the_separate_ones():
-    """The shared pass (frank_fast.rankine_hull_both) is the same arithmetic as two rankine_hull calls."""
+    """The shared pass (frank_fast.rankine_hull_both, numpy, organised by vertex) gives the integrals of
+    two compiled rankine_hull calls (per panel pair, per copy) to round-off; with sections whose field
+    points lie near other panels (the Gauss rule of the arc correction), knuckles and flat panels."""
     from striptheory.sections.frank_fast import rankine_hull, rankine_hull_both
 
     t = np.linspace(-0.5 * np.pi, 0.0, 23)
+    cases = []
     vy, vz = 1.3 * np.cos(t), 0.8 * np.sin(t)
     curv = np.linspace(0.01, 0.08, 22)
     curv[5] = 0.3  # a panel that turns too much: flat, self term only
-    both = rankine_hull_both(vy, vz, curv)
-    separate = rankine_hull(vy, vz, 1.0, curv) + rankine_hull(vy, vz, -1.0, curv)
-    for a, b in zip(both, separate, strict=True):
-        assert np.array_equal(a, b)
+    cases.append((vy, vz, curv))
+    # a box-like section: flat bottom and side (zero curvature) and a tight bilge, uneven panels
+    vy = np.concatenate([np.linspace(0.0, 0.8, 9)[:-1], 0.8 + 0.2 * np.sin(np.linspace(0, np.pi / 2, 7)),
+                         np.ones(6)])
+    vz = np.concatenate([-np.ones(8), -0.8 - 0.2 * np.cos(np.linspace(0, np.pi / 2, 7)),
+                         np.linspace(-0.8, 0.0, 7)[1:]])
+    curv = np.zeros(vy.size - 1)
+    curv[8:14] = 0.06
+    cases.append((vy, vz, curv))
+    for vy, vz, curv in cases:
+        both = rankine_hull_both(vy, vz, curv)
+        separate = rankine_hull(vy, vz, 1.0, curv) + rankine_hull(vy, vz, -1.0, curv)
+        for a, b in zip(both, separate, strict=True):
+            assert np.max(np.abs(a - b)) < 1e-13 * np.max(np.abs(b))

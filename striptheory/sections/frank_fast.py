@@ -200,34 +200,125 @@ def rankine_hull(vy, vz, s, curv):
     return rankine_images(vy, vz, s, -1.0, curv, True)
 
 
-@njit(cache=True)
+#: Reflections (s_y, s_z) of the four source copies: the panel, its image in z = 0, its mirror in
+#: y = 0, both (:func:`_four_images`).
+_IMAGES = np.array([[1.0, 1.0], [1.0, -1.0], [-1.0, 1.0], [-1.0, -1.0]])
+
+
 def rankine_hull_both(vy, vz, curv):
-    """:func:`rankine_hull` for both parities at once, ``(P_s, D_s, P_a, D_a)`` (s = +1 and -1): the
-    segment integrals and arc corrections are shared (the same arithmetic, bit-identical results)."""
+    """:func:`rankine_hull` for both parities at once, ``(P_s, D_s, P_a, D_a)`` (s = +1 and -1), in
+    numpy (it runs once per section; compiled, it took ~1.6 s of first-call compilation, issue 19).
+
+    The same integrals as :func:`rankine_images` with ``w = -1``, ``arc=True`` (round-off apart),
+    organised by vertex: ``ln r^2`` and the polar angle of P - V once per (field point, vertex,
+    copy), shared by the two panels that meet at V; per panel the flat-segment integral
+    ``[u ln r - u]`` plus ``h`` times the subtended angle (the difference of the vertex angles, wrapped to
+    (-pi, pi]), its gradient ``(ln r_a - ln r_b) / 2`` along and the angle across the panel; the self
+    panel (P on the chord: h = 0, the principal value) apart. The circular-arc corrections
+    (:func:`arc_correction`) as there: the two-term sagitta expansion for panels farther than NEAR_ARC
+    panel lengths, the 16-point Gauss rule for the near ones (gathered).
+    """
+    vy = np.asarray(vy, dtype=np.float64)
+    vz = np.asarray(vz, dtype=np.float64)
+    curv = np.asarray(curv, dtype=np.float64)
     n = vy.size - 1
-    w = -1.0
-    p_s = np.zeros((n, n))
-    d_s = np.zeros((n, n))
-    p_a = np.zeros((n, n))
-    d_a = np.zeros((n, n))
-    for i in range(n):
-        py, pz, ny, nz = _field_point(vy, vz, i, curv[i], True)
-        for j in range(n):
-            v1, g1y, g1z, v2, g2y, g2z, v3, g3y, g3z, v4, g4y, g4z = _four_images(
-                py, pz, vy[j], vz[j], vy[j + 1], vz[j + 1], i == j, curv[j], True)
-            pd = v1 + w * v2
-            pm = v3 + w * v4
-            gdy = g1y + w * g2y
-            gdz = g1z + w * g2z
-            gmy = g3y + w * g4y
-            gmz = g3z + w * g4z
-            p_s[i, j] = pd + 1.0 * pm
-            p_a[i, j] = pd + -1.0 * pm
-            d_s[i, j] = (gdy + 1.0 * gmy) * ny + (gdz + 1.0 * gmz) * nz
-            d_a[i, j] = (gdy + -1.0 * gmy) * ny + (gdz + -1.0 * gmz) * nz
-        d_s[i, i] += math.pi + curv[i]
-        d_a[i, i] += math.pi + curv[i]
-    return p_s, d_s, p_a, d_a
+    dy = np.diff(vy)
+    dz = np.diff(vz)
+    ln = np.hypot(dy, dz)
+    ty = dy / ln
+    tz = dz / ln
+    # field points on the arcs (_field_point) and their normals
+    fny = dz / ln
+    fnz = -dy / ln
+    sag = np.where(np.abs(2.0 * curv) <= ARC_MAX_TURN, 0.25 * curv * ln, 0.0)
+    py = 0.5 * (vy[:-1] + vy[1:]) + sag * fny
+    pz = 0.5 * (vz[:-1] + vz[1:]) + sag * fnz
+    sy = _IMAGES[:, 0, None, None]  # (4, 1, 1)
+    sz = _IMAGES[:, 1, None, None]
+    # P - V for every copy, field point and vertex: (4, n, n + 1)
+    ry = py[None, :, None] - sy * vy[None, None, :]
+    rz = pz[None, :, None] - sz * vz[None, None, :]
+    lr = np.log(ry * ry + rz * rz)
+    th = np.arctan2(rz, ry)
+    # flat segments (rankine_segment): tangent of the reflected panel, local coordinates of P
+    tys = sy * ty  # (4, 1, n)
+    tzs = sz * tz
+    u1 = ry[:, :, :-1] * tys + rz[:, :, :-1] * tzs
+    u2 = u1 - ln
+    h = rz[:, :, :-1] * tys - ry[:, :, :-1] * tzs
+    lr1 = lr[:, :, :-1]
+    lr2 = lr[:, :, 1:]
+    dh = th[:, :, 1:] - th[:, :, :-1]
+    dh = np.where(dh > np.pi, dh - TWO_PI, np.where(dh < -np.pi, dh + TWO_PI, dh))
+    diag = np.arange(n)
+    # the self panel: P taken on the chord (h = 0), the tangential principal value only
+    u1d = u1[0, diag, diag]
+    u2d = u2[0, diag, diag]
+    h[0, diag, diag] = 0.0
+    dh[0, diag, diag] = 0.0
+    lr1 = lr1.copy()
+    lr2 = lr2.copy()
+    lr1[0, diag, diag] = np.log(u1d * u1d)
+    lr2[0, diag, diag] = np.log(u2d * u2d)
+    val = 0.5 * (u1 * lr1 - u2 * lr2) - ln + h * dh
+    ds = 0.5 * (lr1 - lr2)
+    gy = ds * tys - dh * tzs
+    gz = ds * tzs + dh * tys
+    # circular-arc corrections (arc_correction) of the curved panels, all copies but the self panel's own
+    arc = (curv != 0.0) & (np.abs(2.0 * curv) <= ARC_MAX_TURN)
+    if np.any(arc):
+        kap = np.where(arc, 2.0 * curv / ln, 0.0)
+        any_ = np.broadcast_to(arc[None, None, :], val.shape).copy()
+        any_[0, diag, diag] = False
+        cny = tz * sy  # normal of the reflected panel (4, 1, n)
+        cnz = -ty * sz
+        my = 0.5 * (vy[:-1] + vy[1:]) * sy
+        mz = 0.5 * (vz[:-1] + vz[1:]) * sz
+        dy0 = py[None, :, None] - my
+        dz0 = pz[None, :, None] - mz
+        d2 = dy0 * dy0 + dz0 * dz0
+        near = d2 <= (NEAR_ARC * ln) ** 2
+        far = any_ & ~near
+        d2 = np.where(far, d2, 1.0)  # (the self panel's mid-point: d2 = 0, no correction)
+        c1 = np.where(far, kap * ln**3 / 12.0, 0.0)
+        c2 = np.where(far, kap * kap * ln**3 / 24.0, 0.0)
+        rn = dy0 * cny + dz0 * cnz
+        val += -c1 * rn / d2 + c2 * 0.5 * np.log(d2)
+        gy += -c1 * (cny / d2 - 2.0 * rn * dy0 / (d2 * d2)) + c2 * dy0 / d2
+        gz += -c1 * (cnz / d2 - 2.0 * rn * dz0 / (d2 * d2)) + c2 * dz0 / d2
+        k, i, j = np.nonzero(any_ & near)
+        if k.size:
+            half = 0.5 * ln[j][:, None]
+            sg = half * _GAUSS_X[None, :]
+            wg = half * _GAUSS_W[None, :]
+            kj = kap[j][:, None]
+            off = 0.5 * kj * (half * half - sg * sg)
+            jac = np.sqrt(1.0 + (kj * sg) ** 2)
+            cy = my[k, 0, j][:, None] + sg * tys[k, 0, j][:, None]
+            cz = mz[k, 0, j][:, None] + sg * tzs[k, 0, j][:, None]
+            ay = py[i][:, None] - cy  # P - chord point
+            az = pz[i][:, None] - cz
+            by = ay - off * cny[k, 0, j][:, None]  # P - arc point
+            bz = az - off * cnz[k, 0, j][:, None]
+            ra2 = ay * ay + az * az
+            rb2 = by * by + bz * bz
+            wj = wg * jac
+            val[k, i, j] += np.sum(wj * 0.5 * np.log(rb2) - wg * 0.5 * np.log(ra2), axis=1)
+            gy[k, i, j] += np.sum(wj * by / rb2 - wg * ay / ra2, axis=1)
+            gz[k, i, j] += np.sum(wj * bz / rb2 - wg * az / ra2, axis=1)
+    # copies with the image weight w = -1 (ln r1 - ln r2), panel plus (s = +1) or minus its mirror
+    pd = val[0] - val[1]
+    pm = val[2] - val[3]
+    gdy = gy[0] - gy[1]
+    gdz = gz[0] - gz[1]
+    gmy = gy[2] - gy[3]
+    gmz = gz[2] - gz[3]
+    d_s = (gdy + gmy) * fny[:, None] + (gdz + gmz) * fnz[:, None]
+    d_a = (gdy - gmy) * fny[:, None] + (gdz - gmz) * fnz[:, None]
+    self_term = math.pi + curv
+    d_s[diag, diag] += self_term
+    d_a[diag, diag] += self_term
+    return pd + pm, d_s, pd - pm, d_a
 
 
 @intrinsic
