@@ -582,16 +582,6 @@ def lid_weight(kk, lid_on, lid_full):
     return x * x * (3.0 - 2.0 * x)
 
 
-def _log_cut_positive(w):
-    """``log w`` (complex array) with the branch cut on the positive real axis, arg in [0, 2 pi) (as
-    :func:`striptheory.sections.green.log_cut_positive`); 0 where w = 0."""
-    a = np.arctan2(w.imag, w.real)
-    a = np.where(a < 0.0, a + TWO_PI, a)
-    r = np.abs(w)
-    nz = r != 0.0
-    return np.where(nz, np.log(np.where(nz, r, 1.0)) + 1j * a, 0j)
-
-
 def frank_fast_setup(vy, vz, curv, lid_y, rhs_s0, rhs_a0):
     """Frequency-independent part of :func:`frank_fast_kernel` for one section: the pair data passed
     to :func:`frank_fast_frequencies` and the K -> inf potentials ``phi_inf_s, phi_inf_a`` (n, n_r)
@@ -630,19 +620,30 @@ def frank_fast_setup(vy, vz, curv, lid_y, rhs_s0, rhs_a0):
     fnz = np.where(hull, -dy / ln, 0.0)
     # frequency-independent pair data: w (direct, mirror), log-term panel integrals (log terms of the
     # panel and its mirror, even and odd combinations)
-    wd = (fz[:, None] + gz_[None, :]) + 1j * (fy[:, None] - gy_[None, :])
-    wm = (fz[:, None] + gz_[None, :]) + 1j * (fy[:, None] + gy_[None, :])
-    wboth = np.concatenate((wd, wm), axis=1)  # (n_f, 2 n_v): direct then mirror, real and imaginary apart
-    wre = np.ascontiguousarray(wboth.real)
-    wim = np.ascontiguousarray(wboth.imag)
+    nv = gy_.size
+    wre = np.empty((nf, 2 * nv))  # (n_f, 2 n_v): direct then mirror, real and imaginary parts apart
+    wim = np.empty((nf, 2 * nv))
+    wre[:, :nv] = fz[:, None] + gz_[None, :]
+    wre[:, nv:] = wre[:, :nv]
+    wim[:, :nv] = fy[:, None] - gy_[None, :]
+    wim[:, nv:] = fy[:, None] + gy_[None, :]
     if np.any(wre > 0.0):  # the kernel's exp(W) E1(W) covers Re W <= 0 only
         raise ValueError("section panels above the waterline z = 0")
-    ld = _log_cut_positive(wd)
-    lm = _log_cut_positive(wm)
-    lpd = -2.0 * ((ld[:, pa + 1] - ld[:, pa]) * alpha).real
-    lpm = -2.0 * ((lm[:, pa + 1] - lm[:, pa]) * alpha.conjugate()).real
-    lps = np.ascontiguousarray(lpd + lpm)  # C order: the kernel's row slices are contiguous
-    lpa = np.ascontiguousarray(lpd - lpm)
+    # Log w (cut along the positive real axis: arg in [0, 2 pi); 0 at w = 0), real and imaginary parts
+    r = np.hypot(wre, wim)
+    nz = r != 0.0
+    lr = np.log(np.where(nz, r, 1.0))
+    la = np.arctan2(wim, wre)
+    la = np.where(nz, np.where(la < 0.0, la + TWO_PI, la), 0.0)
+    # panel differences times alpha (direct) and conj(alpha) (mirror), real parts
+    dlr = lr[:, pa + 1] - lr[:, pa]
+    dla = la[:, pa + 1] - la[:, pa]
+    dlrm = lr[:, nv + pa + 1] - lr[:, nv + pa]
+    dlam = la[:, nv + pa + 1] - la[:, nv + pa]
+    lpd = -2.0 * (dlr * alpha.real - dla * alpha.imag)
+    lpm = -2.0 * (dlrm * alpha.real + dlam * alpha.imag)
+    lps = lpd + lpm  # C order: the kernel's row slices are contiguous
+    lpa = lpd - lpm
     geometry = (gy_, gz_, pa, alpha, np.ascontiguousarray(alpha.real), np.ascontiguousarray(alpha.imag),
                 fy, fz, fny, fnz, wre, wim, lps, lpa, prank_s, drank_s, prank_a, drank_a)
     return geometry, phi_inf_s, phi_inf_a
