@@ -280,32 +280,37 @@ def rankine_hull_both(vy, vz, curv):
         near = d2 <= (NEAR_ARC * ln) ** 2
         far = any_ & ~near
         d2 = np.where(far, d2, 1.0)  # (the self panel's mid-point: d2 = 0, no correction)
-        c1 = np.where(far, kap * ln**3 / 12.0, 0.0)
+        inv = 1.0 / d2
         c2 = np.where(far, kap * kap * ln**3 / 24.0, 0.0)
         rn = dy0 * cny + dz0 * cnz
-        val += -c1 * rn / d2 + c2 * 0.5 * np.log(d2)
-        gy += -c1 * (cny / d2 - 2.0 * rn * dy0 / (d2 * d2)) + c2 * dy0 / d2
-        gz += -c1 * (cnz / d2 - 2.0 * rn * dz0 / (d2 * d2)) + c2 * dz0 / d2
+        ac = np.where(far, kap * ln**3 / -12.0, 0.0) * inv  # -c1 / d2
+        e = (c2 - 2.0 * ac * rn) * inv
+        val += ac * rn + 0.5 * c2 * np.log(d2)
+        gy += ac * cny + e * dy0
+        gz += ac * cnz + e * dz0
         k, i, j = np.nonzero(any_ & near)
         if k.size:
-            half = 0.5 * ln[j][:, None]
+            # per copy and panel: the chord's Gauss points and the arc's offsets from them (4, n, 16)
+            half = 0.5 * ln[:, None]
             sg = half * _GAUSS_X[None, :]
-            wg = half * _GAUSS_W[None, :]
-            kj = kap[j][:, None]
-            off = 0.5 * kj * (half * half - sg * sg)
-            jac = np.sqrt(1.0 + (kj * sg) ** 2)
-            cy = my[k, 0, j][:, None] + sg * tys[k, 0, j][:, None]
-            cz = mz[k, 0, j][:, None] + sg * tzs[k, 0, j][:, None]
-            ay = py[i][:, None] - cy  # P - chord point
-            az = pz[i][:, None] - cz
-            by = ay - off * cny[k, 0, j][:, None]  # P - arc point
-            bz = az - off * cnz[k, 0, j][:, None]
+            wg = half * _GAUSS_W[None, :]  # (n, 16)
+            off = 0.5 * kap[:, None] * (half * half - sg * sg)
+            wj = wg * np.sqrt(1.0 + (kap[:, None] * sg) ** 2)
+            cy = my[:, 0, :, None] + sg[None] * tys[:, 0, :, None]
+            cz = mz[:, 0, :, None] + sg[None] * tzs[:, 0, :, None]
+            oy = off[None] * cny[:, 0, :, None]
+            oz = off[None] * cnz[:, 0, :, None]
+            ay = py[i][:, None] - cy[k, j]  # P - chord point
+            az = pz[i][:, None] - cz[k, j]
+            by = ay - oy[k, j]  # P - arc point
+            bz = az - oz[k, j]
             ra2 = ay * ay + az * az
             rb2 = by * by + bz * bz
-            wj = wg * jac
-            val[k, i, j] += np.sum(wj * 0.5 * np.log(rb2) - wg * 0.5 * np.log(ra2), axis=1)
-            gy[k, i, j] += np.sum(wj * by / rb2 - wg * ay / ra2, axis=1)
-            gz[k, i, j] += np.sum(wj * bz / rb2 - wg * az / ra2, axis=1)
+            wa = wg[j] / ra2
+            wb = wj[j] / rb2
+            val[k, i, j] += 0.5 * np.sum(wj[j] * np.log(rb2) - wg[j] * np.log(ra2), axis=1)
+            gy[k, i, j] += np.sum(wb * by - wa * ay, axis=1)
+            gz[k, i, j] += np.sum(wb * bz - wa * az, axis=1)
     # copies with the image weight w = -1 (ln r1 - ln r2), panel plus (s = +1) or minus its mirror
     pd = val[0] - val[1]
     pm = val[2] - val[3]
