@@ -124,34 +124,30 @@ def _refined(h, m):
 
 def _splined_all(sections: list, omega: np.ndarray) -> list:
     """Sections (each solved on its coarse nodes) carried to ``omega`` by the cubic spline in sqrt(omega);
-    those on the same nodes by one matrix product for all their columns (added mass, damping, potential
-    as real and imaginary parts): column by column the same spline as each alone."""
+    those on the same nodes share one spline matrix (the spline of the identity), applied to each
+    section's added mass, damping and potential (real and imaginary parts as columns): column by column
+    the same spline as each alone, and each result written once (no stacked copy of all sections)."""
     s = np.sqrt(omega)
     out: list = [None] * len(sections)
     for group in _same_nodes(sections):
         nodes = sections[group[0]].omega
-        cols = [np.concatenate([sections[i].added_mass.reshape(nodes.size, -1),
-                                sections[i].damping.reshape(nodes.size, -1),
-                                _real_columns(sections[i].potential)], axis=1) for i in group]
-        values = _spline_matrix(np.sqrt(nodes), s) @ np.concatenate(cols, axis=1)
-        lo = 0
+        mat = _spline_matrix(np.sqrt(nodes), s)
+        info_skip = nodes.size
         for i in group:
             h = sections[i]
-            cplx = np.iscomplexobj(h.potential)
-            n_am, n_pot = h.added_mass[0].size, (2 if cplx else 1) * h.potential[0].size
-            part = values[:, lo:lo + 2 * n_am + n_pot]
-            lo += 2 * n_am + n_pot
             shape = (s.size,) + h.added_mass.shape[1:]
-            potential = np.ascontiguousarray(part[:, 2 * n_am:])
-            potential = (potential.view(complex) if cplx else potential).reshape(
-                (s.size,) + h.potential.shape[1:])
+            # each array splined on its own (the same matrix for every column), written once
+            pot = _real_columns(h.potential)
+            potential = mat @ pot
+            if np.iscomplexobj(h.potential):
+                potential = potential.view(complex)
             info = {k: v for k, v in h.info.items()
-                    if not (isinstance(v, np.ndarray) and v.ndim and v.shape[0] == nodes.size)}
+                    if not (isinstance(v, np.ndarray) and v.ndim and v.shape[0] == info_skip)}
             info["spline_from_omega"] = nodes.copy()
             out[i] = dataclasses.replace(
-                h, omega=omega.copy(), added_mass=np.ascontiguousarray(part[:, :n_am]).reshape(shape),
-                damping=np.ascontiguousarray(part[:, n_am:2 * n_am]).reshape(shape), potential=potential,
-                info=info)
+                h, omega=omega.copy(), added_mass=(mat @ h.added_mass.reshape(nodes.size, -1)).reshape(shape),
+                damping=(mat @ h.damping.reshape(nodes.size, -1)).reshape(shape),
+                potential=potential.reshape((s.size,) + h.potential.shape[1:]), info=info)
     return out
 
 
