@@ -493,7 +493,7 @@ def solve_frank(
     phi_port[:, 2] = phi_a[:, :, 1]
     parity = np.array([-1.0, 1.0, -1.0])
     # a_kj + i b_kj / omega = -rho int phi_j n_k dl = -2 rho sum_port (same parity), 0 otherwise
-    coef = -2.0 * rho * np.einsum("wjp,pk,p->wkj", phi_port, nrm, length)
+    coef = -2.0 * rho * np.swapaxes((phi_port * length) @ nrm, 1, 2)  # sum over the port panels p
     same = parity[:, None] == parity[None, :]
     coef = np.where(same[None], coef, 0.0)
     added_mass = coef.real.copy()
