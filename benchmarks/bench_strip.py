@@ -12,6 +12,12 @@ and the children's CPU for the processes), with wall time alongside.
 
 Run: ``NUMBA_NUM_THREADS=1 OMP_NUM_THREADS=1 python benchmarks/bench_strip.py [--no-cold]``
 (``--no-cold`` skips 3, which takes ~20-30 s).
+
+``python benchmarks/bench_strip.py split`` (:func:`split_2d`): where the 2-D part of the PDStrip-sized
+case goes, warm, CPU per ``compute_rao`` (best of 5): the Frank per-frequency kernel (assembly and
+solves), the Rankine matrices and the rest of the per-section set-up, the rest of the 2-D solve
+(panelling, post-processing), and how many section-frequency solves carry the lid
+(docs/sections_frank.md, "Fifth round").
 """
 
 from __future__ import annotations
@@ -182,7 +188,78 @@ def _timed_cpu(f) -> tuple[float, float]:
     return time.perf_counter() - t0, time.process_time() - c0
 
 
+def split_2d(repeats: int = 5) -> None:
+    """The 2-D part of the PDStrip-sized case by function (CPU, best of ``repeats`` whole runs)."""
+    import striptheory.sections.frank_fast as ff
+    from striptheory.sections.frank_fast import lid_weight
+
+    hull = load_hull("hulls/series60_cb060")
+    length = 25.5
+    lam = np.linspace(0.3, 3.0, 40) * length
+    kwargs = dict(omega=np.sqrt(2 * np.pi * 9.81 / lam), wave_direction=np.radians([180, 135, 90, 45, 0]),
+                  forward_speed=np.array([0.0, 0.15, 0.3]) * np.sqrt(9.81 * length))
+    frank = default_section_solver("frank")
+    spent: dict[str, float] = {}
+    lids = {"plain": 0, "blend": 0, "lid": 0}
+
+    def timed(name, f):
+        def g(*args, **kw):
+            c0 = time.process_time()
+            try:
+                return f(*args, **kw)
+            finally:
+                spent[name] = spent.get(name, 0.0) + time.process_time() - c0
+        return g
+
+    def count_lids(geometry, n, lid_on, lid_full, kks, *rest):
+        for k in kks[rest[3]:rest[4]]:  # rest: rhs_s, rhs_a, table, lo, hi, outputs
+            x = lid_weight(k, lid_on, lid_full) if geometry[2].size > n else 0.0
+            lids["plain" if x == 0.0 else "lid" if x == 1.0 else "blend"] += 1
+        return frequencies(geometry, n, lid_on, lid_full, kks, *rest)
+
+    solver = timed("2-D solve", frank)
+    saved = {name: getattr(ff, name) for name in ("_assemble_block", "_solve_block", "rankine_hull_both",
+                                                  "frank_fast_setup")}
+    import striptheory.sections.frank as fr
+    frequencies = fr.frank_fast_frequencies
+    saved_setup = fr.frank_fast_setup
+    try:
+        for name, f in saved.items():
+            setattr(ff, name, timed(name, f))
+        fr.frank_fast_setup = ff.frank_fast_setup
+        fr.frank_fast_frequencies = count_lids
+        best = None
+        for _ in range(repeats):
+            spent.clear()
+            for key in lids:
+                lids[key] = 0
+            cpu = _timed_cpu(lambda: compute_rao(hull, None, section_solver=solver,
+                                                 n_section_solves=N_SECTION_SOLVES, **kwargs))[1]
+            if best is None or cpu < best[0]:
+                best = (cpu, dict(spent), dict(lids))
+    finally:
+        for name, f in saved.items():
+            setattr(ff, name, f)
+        fr.frank_fast_setup = saved_setup
+        fr.frank_fast_frequencies = frequencies
+    cpu, spent, lids = best
+    n_solves = sum(lids.values())
+    kernel = spent["_assemble_block"] + spent["_solve_block"]
+    print(f"PDStrip-sized 2-D part, warm, CPU per compute_rao (best of {repeats}): compute_rao {cpu:.3f} s, "
+          f"2-D solve {spent['2-D solve']:.3f} s, {n_solves} section-frequency solves "
+          f"(plain {lids['plain']}, blend {lids['blend']}, lid {lids['lid']})")
+    print(f"  per-frequency kernel {kernel:.3f} s ({1e6 * kernel / n_solves:.0f} us a solve, both parities): "
+          f"assembly {spent['_assemble_block']:.3f} s, solves {spent['_solve_block']:.3f} s")
+    print(f"  per-section set-up {spent['frank_fast_setup']:.3f} s (Rankine matrices "
+          f"{spent['rankine_hull_both']:.3f} s); the rest of the 2-D solve (panelling, post-processing) "
+          f"{spent['2-D solve'] - kernel - spent['frank_fast_setup']:.3f} s; the section-grid spline and the "
+          f"strip theory are outside the 2-D solve")
+
+
 if __name__ == "__main__":
+    if sys.argv[1:2] == ["split"]:
+        split_2d()
+        sys.exit()
     main()
     pdstrip_sized()
     cli_warm()

@@ -14,8 +14,9 @@ path, kept for verification), organised for speed:
 * real matrices: the imaginary part of G, ``-2 pi Re exp(K w)``, is separable,
   ``exp(K w) = exp(K (z + i y)) exp(K (zeta - i eta))``, so the imaginary parts of the collocation and
   potential matrices of each parity are of rank one (``u v^T``); each system is solved by one real LU
-  and the Sherman-Morrison formula (:func:`_solve_block`), with the complex LU of the whole system
-  where the real part is near-singular (the section's standing-wave problem has a solution there);
+  and the Sherman-Morrison formula (:func:`_solve_block`), with a complex solve of the whole system
+  (:func:`_solve_fallback`, numpy) where the real part is near-singular (the section's standing-wave
+  problem has a solution there);
 * the lid unknowns and rows only where they are needed (``irregular="auto"``, see
   :func:`striptheory.sections.frank.lid_wave_number`);
 * the kernel releases the GIL, so that sections can be solved on several threads
@@ -407,7 +408,8 @@ def lu_solve_real(a, m, piv, b, nb):
 
 
 #: Largest accepted growth (|x| + |y t|) / |sigma| of the rank-one update in :func:`_solve_block`;
-#: beyond it (the real part of the system is near-singular) the complex LU of the whole system is used.
+#: beyond it (the real part of the system is near-singular) the whole complex system is solved
+#: (:func:`_solve_fallback`).
 GROWTH_MAX = 100.0
 
 
@@ -593,8 +595,8 @@ def frank_fast_setup(vy, vz, curv, lid_y, rhs_s0, rhs_a0):
     for the right-hand sides ``rhs_s0``, ``rhs_a0`` (n, n_r). Returns ``(geometry, phi_inf_s,
     phi_inf_a)``; ``geometry`` is a tuple of arrays, only for :func:`frank_fast_frequencies`.
 
-    Plain numpy apart from the Rankine matrices (:func:`rankine_hull_both`): it runs once per section
-    (about a millisecond) and compiling it took seconds (issue 19)."""
+    Plain numpy (the Rankine matrices too, :func:`rankine_hull_both`): it runs once per section (about
+    1.5 ms at 90 panels) and compiling it took seconds (issue 19)."""
     vy = np.asarray(vy, dtype=np.float64)
     vz = np.asarray(vz, dtype=np.float64)
     lid_y = np.asarray(lid_y, dtype=np.float64)
