@@ -799,8 +799,8 @@ def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, 
     or R is exactly singular, the system is not added here but marked in ``fallback[w - lo, q]``
     (q = 0, 1 plain even / odd, 2, 3 lid even / odd) for :func:`_solve_fallback`, which solves the
     complex system as a whole (5 of 2124 systems on the PDStrip-sized case: keeping that rare path
-    out of the compiled code saves its compilation). Work space (allocated here, per call): ``work`` (m, m), ``piv`` (m,),
-    ``xr`` (1 + 2 n_r, m), all real.
+    out of the compiled code saves its compilation). Work space (allocated here, per call):
+    ``work`` (m, m), ``piv`` (m,), ``xr`` (1 + 2 n_r, m), all real.
     """
     rm_s, rm_a, pm_s, pm_a, uu_s, uu_a, uup_s, uup_a, vv_s, vv_a = mats
     nf = rm_s.shape[1]
