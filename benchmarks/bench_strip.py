@@ -18,6 +18,13 @@ case goes, warm, CPU per ``compute_rao`` (best of 5): the Frank per-frequency ke
 solves), the Rankine matrices and the rest of the per-section set-up, the rest of the 2-D solve
 (panelling, post-processing), and how many section-frequency solves carry the lid
 (docs/sections_frank.md, "Fifth round").
+
+Measured (issue 19, h19w, 2026-12-24 09:25-09:35, loaded shared machine, CPU; main ``9d580a3`` and h19w
+alternately): fresh-install first-call compilation 15.1 -> 11.1 s (9.9 s in a quieter run;
+``bench_numba_kernels.py compile``: 11.9 / 13.4 -> 9.9 / 10.6 s); PDStrip-sized ``compute_rao`` warm
+0.409 / 0.400 -> 0.359 / 0.363 s (``split``: 0.383 / 0.389 -> 0.368 / 0.397 s; 2-D part 0.30-0.33 s:
+kernel 0.17-0.18 s, set-up 0.08-0.09 s); full sweep 0.706 / 0.602 -> 0.681 / 0.648 s; CLI process
+2.99 / 2.60 -> 2.77 / 2.81 s. Targets 0.25 s / 0.5 s / 1.5 s / 10 s.
 """
 
 from __future__ import annotations
