@@ -14,8 +14,9 @@ path, kept for verification), organised for speed:
 * real matrices: the imaginary part of G, ``-2 pi Re exp(K w)``, is separable,
   ``exp(K w) = exp(K (z + i y)) exp(K (zeta - i eta))``, so the imaginary parts of the collocation and
   potential matrices of each parity are of rank one (``u v^T``); each system is solved by one real LU
-  and the Sherman-Morrison formula (:func:`_solve_block`), with the complex LU of the whole system
-  where the real part is near-singular (the section's standing-wave problem has a solution there);
+  and the Sherman-Morrison formula (:func:`_solve_block`), with a complex solve of the whole system
+  (:func:`_solve_fallback`, numpy) where the real part is near-singular (the section's standing-wave
+  problem has a solution there);
 * the lid unknowns and rows only where they are needed (``irregular="auto"``, see
   :func:`striptheory.sections.frank.lid_wave_number`);
 * the kernel releases the GIL, so that sections can be solved on several threads
@@ -200,34 +201,130 @@ def rankine_hull(vy, vz, s, curv):
     return rankine_images(vy, vz, s, -1.0, curv, True)
 
 
-@njit(cache=True)
+#: Reflections (s_y, s_z) of the four source copies: the panel, its image in z = 0, its mirror in
+#: y = 0, both (:func:`_four_images`).
+_IMAGES = np.array([[1.0, 1.0], [1.0, -1.0], [-1.0, 1.0], [-1.0, -1.0]])
+
+
 def rankine_hull_both(vy, vz, curv):
-    """:func:`rankine_hull` for both parities at once, ``(P_s, D_s, P_a, D_a)`` (s = +1 and -1): the
-    segment integrals and arc corrections are shared (the same arithmetic, bit-identical results)."""
+    """:func:`rankine_hull` for both parities at once, ``(P_s, D_s, P_a, D_a)`` (s = +1 and -1), in
+    numpy (it runs once per section; compiled, it took ~1.6 s of first-call compilation, issue 19).
+
+    The same integrals as :func:`rankine_images` with ``w = -1``, ``arc=True`` (round-off apart),
+    organised by vertex: ``ln r^2`` and the polar angle of P - V once per (field point, vertex,
+    copy), shared by the two panels that meet at V; per panel the flat-segment integral
+    ``[u ln r - u]`` plus ``h`` times the subtended angle (the difference of the vertex angles, wrapped to
+    (-pi, pi]), its gradient ``(ln r_a - ln r_b) / 2`` along and the angle across the panel; the self
+    panel (P on the chord: h = 0, the principal value) apart. The circular-arc corrections
+    (:func:`arc_correction`) as there: the two-term sagitta expansion for panels farther than NEAR_ARC
+    panel lengths, the 16-point Gauss rule for the near ones (gathered).
+    """
+    vy = np.asarray(vy, dtype=np.float64)
+    vz = np.asarray(vz, dtype=np.float64)
+    curv = np.asarray(curv, dtype=np.float64)
     n = vy.size - 1
-    w = -1.0
-    p_s = np.zeros((n, n))
-    d_s = np.zeros((n, n))
-    p_a = np.zeros((n, n))
-    d_a = np.zeros((n, n))
-    for i in range(n):
-        py, pz, ny, nz = _field_point(vy, vz, i, curv[i], True)
-        for j in range(n):
-            v1, g1y, g1z, v2, g2y, g2z, v3, g3y, g3z, v4, g4y, g4z = _four_images(
-                py, pz, vy[j], vz[j], vy[j + 1], vz[j + 1], i == j, curv[j], True)
-            pd = v1 + w * v2
-            pm = v3 + w * v4
-            gdy = g1y + w * g2y
-            gdz = g1z + w * g2z
-            gmy = g3y + w * g4y
-            gmz = g3z + w * g4z
-            p_s[i, j] = pd + 1.0 * pm
-            p_a[i, j] = pd + -1.0 * pm
-            d_s[i, j] = (gdy + 1.0 * gmy) * ny + (gdz + 1.0 * gmz) * nz
-            d_a[i, j] = (gdy + -1.0 * gmy) * ny + (gdz + -1.0 * gmz) * nz
-        d_s[i, i] += math.pi + curv[i]
-        d_a[i, i] += math.pi + curv[i]
-    return p_s, d_s, p_a, d_a
+    dy = np.diff(vy)
+    dz = np.diff(vz)
+    ln = np.hypot(dy, dz)
+    ty = dy / ln
+    tz = dz / ln
+    # field points on the arcs (_field_point) and their normals
+    fny = dz / ln
+    fnz = -dy / ln
+    sag = np.where(np.abs(2.0 * curv) <= ARC_MAX_TURN, 0.25 * curv * ln, 0.0)
+    py = 0.5 * (vy[:-1] + vy[1:]) + sag * fny
+    pz = 0.5 * (vz[:-1] + vz[1:]) + sag * fnz
+    sy = _IMAGES[:, 0, None, None]  # (4, 1, 1)
+    sz = _IMAGES[:, 1, None, None]
+    # P - V for every copy, field point and vertex: (4, n, n + 1)
+    ry = py[None, :, None] - sy * vy[None, None, :]
+    rz = pz[None, :, None] - sz * vz[None, None, :]
+    lr = np.log(ry * ry + rz * rz)
+    th = np.arctan2(rz, ry)
+    # flat segments (rankine_segment): tangent of the reflected panel, local coordinates of P
+    tys = sy * ty  # (4, 1, n)
+    tzs = sz * tz
+    u1 = ry[:, :, :-1] * tys + rz[:, :, :-1] * tzs
+    u2 = u1 - ln
+    h = rz[:, :, :-1] * tys - ry[:, :, :-1] * tzs
+    lr1 = lr[:, :, :-1]
+    lr2 = lr[:, :, 1:]
+    dh = th[:, :, 1:] - th[:, :, :-1]
+    dh = np.where(dh > np.pi, dh - TWO_PI, np.where(dh < -np.pi, dh + TWO_PI, dh))
+    diag = np.arange(n)
+    # the self panel: P taken on the chord (h = 0), the tangential principal value only
+    u1d = u1[0, diag, diag]
+    u2d = u2[0, diag, diag]
+    h[0, diag, diag] = 0.0
+    dh[0, diag, diag] = 0.0
+    lr1 = lr1.copy()
+    lr2 = lr2.copy()
+    lr1[0, diag, diag] = np.log(u1d * u1d)
+    lr2[0, diag, diag] = np.log(u2d * u2d)
+    val = 0.5 * (u1 * lr1 - u2 * lr2) - ln + h * dh
+    ds = 0.5 * (lr1 - lr2)
+    gy = ds * tys - dh * tzs
+    gz = ds * tzs + dh * tys
+    # circular-arc corrections (arc_correction) of the curved panels, all copies but the self panel's own
+    arc = (curv != 0.0) & (np.abs(2.0 * curv) <= ARC_MAX_TURN)
+    if np.any(arc):
+        kap = np.where(arc, 2.0 * curv / ln, 0.0)
+        any_ = np.broadcast_to(arc[None, None, :], val.shape).copy()
+        any_[0, diag, diag] = False
+        cny = tz * sy  # normal of the reflected panel (4, 1, n)
+        cnz = -ty * sz
+        my = 0.5 * (vy[:-1] + vy[1:]) * sy
+        mz = 0.5 * (vz[:-1] + vz[1:]) * sz
+        dy0 = py[None, :, None] - my
+        dz0 = pz[None, :, None] - mz
+        d2 = dy0 * dy0 + dz0 * dz0
+        near = d2 <= (NEAR_ARC * ln) ** 2
+        far = any_ & ~near
+        d2 = np.where(far, d2, 1.0)  # (the self panel's mid-point: d2 = 0, no correction)
+        inv = 1.0 / d2
+        c2 = np.where(far, kap * kap * ln**3 / 24.0, 0.0)
+        rn = dy0 * cny + dz0 * cnz
+        ac = np.where(far, kap * ln**3 / -12.0, 0.0) * inv  # -c1 / d2
+        e = (c2 - 2.0 * ac * rn) * inv
+        val += ac * rn + 0.5 * c2 * np.log(d2)
+        gy += ac * cny + e * dy0
+        gz += ac * cnz + e * dz0
+        k, i, j = np.nonzero(any_ & near)
+        if k.size:
+            # per copy and panel: the chord's Gauss points and the arc's offsets from them (4, n, 16)
+            half = 0.5 * ln[:, None]
+            sg = half * _GAUSS_X[None, :]
+            wg = half * _GAUSS_W[None, :]  # (n, 16)
+            off = 0.5 * kap[:, None] * (half * half - sg * sg)
+            wj = wg * np.sqrt(1.0 + (kap[:, None] * sg) ** 2)
+            cy = my[:, 0, :, None] + sg[None] * tys[:, 0, :, None]
+            cz = mz[:, 0, :, None] + sg[None] * tzs[:, 0, :, None]
+            oy = off[None] * cny[:, 0, :, None]
+            oz = off[None] * cnz[:, 0, :, None]
+            ay = py[i][:, None] - cy[k, j]  # P - chord point
+            az = pz[i][:, None] - cz[k, j]
+            by = ay - oy[k, j]  # P - arc point
+            bz = az - oz[k, j]
+            ra2 = ay * ay + az * az
+            rb2 = by * by + bz * bz
+            wa = wg[j] / ra2
+            wb = wj[j] / rb2
+            val[k, i, j] += 0.5 * np.sum(wj[j] * np.log(rb2) - wg[j] * np.log(ra2), axis=1)
+            gy[k, i, j] += np.sum(wb * by - wa * ay, axis=1)
+            gz[k, i, j] += np.sum(wb * bz - wa * az, axis=1)
+    # copies with the image weight w = -1 (ln r1 - ln r2), panel plus (s = +1) or minus its mirror
+    pd = val[0] - val[1]
+    pm = val[2] - val[3]
+    gdy = gy[0] - gy[1]
+    gdz = gz[0] - gz[1]
+    gmy = gy[2] - gy[3]
+    gmz = gz[2] - gz[3]
+    d_s = (gdy + gmy) * fny[:, None] + (gdz + gmz) * fnz[:, None]
+    d_a = (gdy - gmy) * fny[:, None] + (gdz - gmz) * fnz[:, None]
+    self_term = math.pi + curv
+    d_s[diag, diag] += self_term
+    d_a[diag, diag] += self_term
+    return pd + pm, d_s, pd - pm, d_a
 
 
 @intrinsic
@@ -311,7 +408,8 @@ def lu_solve_real(a, m, piv, b, nb):
 
 
 #: Largest accepted growth (|x| + |y t|) / |sigma| of the rank-one update in :func:`_solve_block`;
-#: beyond it (the real part of the system is near-singular) the complex LU of the whole system is used.
+#: beyond it (the real part of the system is near-singular) the whole complex system is solved
+#: (:func:`_solve_fallback`).
 GROWTH_MAX = 100.0
 
 
@@ -491,24 +589,14 @@ def lid_weight(kk, lid_on, lid_full):
     return x * x * (3.0 - 2.0 * x)
 
 
-def _log_cut_positive(w):
-    """``log w`` (complex array) with the branch cut on the positive real axis, arg in [0, 2 pi) (as
-    :func:`striptheory.sections.green.log_cut_positive`); 0 where w = 0."""
-    a = np.arctan2(w.imag, w.real)
-    a = np.where(a < 0.0, a + TWO_PI, a)
-    r = np.abs(w)
-    nz = r != 0.0
-    return np.where(nz, np.log(np.where(nz, r, 1.0)) + 1j * a, 0j)
-
-
 def frank_fast_setup(vy, vz, curv, lid_y, rhs_s0, rhs_a0):
     """Frequency-independent part of :func:`frank_fast_kernel` for one section: the pair data passed
     to :func:`frank_fast_frequencies` and the K -> inf potentials ``phi_inf_s, phi_inf_a`` (n, n_r)
     for the right-hand sides ``rhs_s0``, ``rhs_a0`` (n, n_r). Returns ``(geometry, phi_inf_s,
     phi_inf_a)``; ``geometry`` is a tuple of arrays, only for :func:`frank_fast_frequencies`.
 
-    Plain numpy apart from the Rankine matrices (:func:`rankine_hull_both`): it runs once per section
-    (about a millisecond) and compiling it took seconds (issue 19)."""
+    Plain numpy (the Rankine matrices too, :func:`rankine_hull_both`): it runs once per section (about
+    1.5 ms at 90 panels) and compiling it took seconds (issue 19)."""
     vy = np.asarray(vy, dtype=np.float64)
     vz = np.asarray(vz, dtype=np.float64)
     lid_y = np.asarray(lid_y, dtype=np.float64)
@@ -539,19 +627,30 @@ def frank_fast_setup(vy, vz, curv, lid_y, rhs_s0, rhs_a0):
     fnz = np.where(hull, -dy / ln, 0.0)
     # frequency-independent pair data: w (direct, mirror), log-term panel integrals (log terms of the
     # panel and its mirror, even and odd combinations)
-    wd = (fz[:, None] + gz_[None, :]) + 1j * (fy[:, None] - gy_[None, :])
-    wm = (fz[:, None] + gz_[None, :]) + 1j * (fy[:, None] + gy_[None, :])
-    wboth = np.concatenate((wd, wm), axis=1)  # (n_f, 2 n_v): direct then mirror, real and imaginary apart
-    wre = np.ascontiguousarray(wboth.real)
-    wim = np.ascontiguousarray(wboth.imag)
+    nv = gy_.size
+    wre = np.empty((nf, 2 * nv))  # (n_f, 2 n_v): direct then mirror, real and imaginary parts apart
+    wim = np.empty((nf, 2 * nv))
+    wre[:, :nv] = fz[:, None] + gz_[None, :]
+    wre[:, nv:] = wre[:, :nv]
+    wim[:, :nv] = fy[:, None] - gy_[None, :]
+    wim[:, nv:] = fy[:, None] + gy_[None, :]
     if np.any(wre > 0.0):  # the kernel's exp(W) E1(W) covers Re W <= 0 only
         raise ValueError("section panels above the waterline z = 0")
-    ld = _log_cut_positive(wd)
-    lm = _log_cut_positive(wm)
-    lpd = -2.0 * ((ld[:, pa + 1] - ld[:, pa]) * alpha).real
-    lpm = -2.0 * ((lm[:, pa + 1] - lm[:, pa]) * alpha.conjugate()).real
-    lps = np.ascontiguousarray(lpd + lpm)  # C order: the kernel's row slices are contiguous
-    lpa = np.ascontiguousarray(lpd - lpm)
+    # Log w (cut along the positive real axis: arg in [0, 2 pi); 0 at w = 0), real and imaginary parts
+    r = np.hypot(wre, wim)
+    nz = r != 0.0
+    lr = np.log(np.where(nz, r, 1.0))
+    la = np.arctan2(wim, wre)
+    la = np.where(nz, np.where(la < 0.0, la + TWO_PI, la), 0.0)
+    # panel differences times alpha (direct) and conj(alpha) (mirror), real parts
+    dlr = lr[:, pa + 1] - lr[:, pa]
+    dla = la[:, pa + 1] - la[:, pa]
+    dlrm = lr[:, nv + pa + 1] - lr[:, nv + pa]
+    dlam = la[:, nv + pa + 1] - la[:, nv + pa]
+    lpd = -2.0 * (dlr * alpha.real - dla * alpha.imag)
+    lpm = -2.0 * (dlrm * alpha.real + dlam * alpha.imag)
+    lps = lpd + lpm  # C order: the kernel's row slices are contiguous
+    lpa = lpd - lpm
     geometry = (gy_, gz_, pa, alpha, np.ascontiguousarray(alpha.real), np.ascontiguousarray(alpha.imag),
                 fy, fz, fny, fnz, wre, wim, lps, lpa, prank_s, drank_s, prank_a, drank_a)
     return geometry, phi_inf_s, phi_inf_a
@@ -581,11 +680,15 @@ def frank_fast_frequencies(geometry, n, lid_on, lid_full, kks, rhs_s, rhs_a, tab
     mats = (np.empty((b, nf, nf)), np.empty((b, nf, nf)), np.empty((b, n, nf)), np.empty((b, n, nf)),
             np.empty((b, nf)), np.empty((b, nf)), np.empty((b, n)), np.empty((b, n)),
             np.empty((b, nf)), np.empty((b, nf)))
+    fallback = np.zeros((b, 4), dtype=np.bool_)
     tflat = table.view(np.float64).ravel()  # (levels, nodes, nodes, order + 1, re / im), a view
     for start in range(lo, hi, b):
         stop = min(hi, start + b)
         _assemble_block(geometry, n, lid_on, lid_full, kks, tflat, start, stop, weight, mats)
-        _solve_block(n, kks, rhs_s, rhs_a, start, stop, weight, mats, phi_s, phi_a, h_s, h_a)
+        _solve_block(n, kks, rhs_s, rhs_a, start, stop, weight, mats, phi_s, phi_a, h_s, h_a, fallback)
+        if fallback.any():
+            _solve_fallback(n, kks, rhs_s, rhs_a, start, weight, mats, phi_s, phi_a, h_s, h_a, fallback)
+            fallback[:] = False
 
 
 @njit(cache=True, nogil=True)
@@ -680,7 +783,7 @@ def _assemble_block(geometry, n, lid_on, lid_full, kks, tflat, lo, hi, weight, m
 
 
 @njit(cache=True, nogil=True)
-def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, h_a):
+def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, h_a, fallback):
     """Solve the systems that :func:`_assemble_block` left in ``mats`` for the wave numbers
     ``kks[lo:hi]`` (plain and/or lid solution by ``weight``, even and odd) and add the potentials and
     far-field coefficients to rows ``lo:hi`` of the outputs.
@@ -692,23 +795,20 @@ def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, 
     separable ``-2 pi i Re exp(K w)``. By Sherman-Morrison, with x = R^-1 b and y = R^-1 u (one real LU,
     1 + 2 n_r real right-hand sides, the rows of ``xr``): ``t = v^T sigma = v^T x / (1 + i v^T y)``,
     ``sigma = x - i y t``. Where R is near-singular (the standing-wave problem of the section has a
-    solution at this wave number) x and y t grow and cancel: if ``(|x| + |y t|) / |sigma| > GROWTH_MAX``
-    the whole complex system is factored instead, in its real form ``[[R, -S], [S, R]]`` with
-    ``S = u v^T`` (the same LU, :func:`lu_factor_real`, on 2 m unknowns: no complex LU to compile; the
-    singular values are those of the complex matrix), so the result keeps the accuracy of a direct
-    solve. Its work space (allocated here, per call): ``work`` (m, m), ``piv`` (2 m,), ``xr`` (1 + 2 n_r, m),
-    ``sig`` (n_r, 2 m) and ``cwork`` (2 m, 2 m), all real.
+    solution at this wave number) x and y t grow and cancel: if ``(|x| + |y t|) / |sigma| > GROWTH_MAX``,
+    or R is exactly singular, the system is not added here but marked in ``fallback[w - lo, q]``
+    (q = 0, 1 plain even / odd, 2, 3 lid even / odd) for :func:`_solve_fallback`, which solves the
+    complex system as a whole (5 of 2124 systems on the PDStrip-sized case: keeping that rare path
+    out of the compiled code saves its compilation). Work space (allocated here, per call):
+    ``work`` (m, m), ``piv`` (m,), ``xr`` (1 + 2 n_r, m), all real.
     """
     rm_s, rm_a, pm_s, pm_a, uu_s, uu_a, uup_s, uup_a, vv_s, vv_a = mats
     nf = rm_s.shape[1]
     nrs = rhs_s.shape[2]
     nra = rhs_a.shape[2]
     work = np.empty((nf, nf))
-    cwork = np.empty((2 * nf, 2 * nf))  # the real form of the complex system (fallback)
-    piv = np.empty(2 * nf, dtype=np.int64)
+    piv = np.empty(nf, dtype=np.int64)
     xr = np.empty((1 + 2 * max(nrs, nra), nf))
-    sig_s = np.empty((nrs, 2 * nf))
-    sig_a = np.empty((nra, 2 * nf))
     for w in range(lo, hi):
         kk = kks[w]
         x = weight[w]
@@ -732,7 +832,6 @@ def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, 
             up = uup_s[blk] if even else uup_a[blk]
             rhs = rs if even else ra
             hf = hf_s if even else hf_a
-            sig = sig_s if even else sig_a
             phi_out = phi_s[w] if even else phi_a[w]
             h_out = h_s[w] if even else h_a[w]
             nr = rhs.shape[1]
@@ -742,7 +841,9 @@ def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, 
                 ri = rmat[i, :m]
                 for j in range(m):
                     wi[j] = ri[j]
-            direct = not lu_factor_real(work, m, piv)  # R exactly singular: the complex system below
+            if not lu_factor_real(work, m, piv):  # R exactly singular: the complex system, in Python
+                fallback[blk, q] = True
+                continue
             for i in range(m):
                 xr[0, i] = u[i]
             for r in range(nr):
@@ -750,15 +851,15 @@ def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, 
                     b = rhs[i, r] if i < n else 0j
                     xr[2 * r + 1, i] = b.real
                     xr[2 * r + 2, i] = b.imag
-            if not direct:
-                lu_solve_real(work, m, piv, xr, nb)
+            lu_solve_real(work, m, piv, xr, nb)
             vm = v[:m]
             y = xr[0, :m]
             vy = _dot(vm, y)
             ymax = 0.0
             for j in range(m):
                 ymax = max(ymax, abs(y[j]))
-            for r in range(nr if not direct else 0):
+            grown = False
+            for r in range(nr):
                 xa = xr[2 * r + 1, :m]
                 xb = xr[2 * r + 2, :m]
                 t = complex(_dot(vm, xa), _dot(vm, xb)) / complex(1.0, vy)
@@ -773,34 +874,10 @@ def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, 
                     xa[j] = sr
                     xb[j] = si
                 if xmax + ymax * (abs(t.real) + abs(t.imag)) > GROWTH_MAX * smax:
-                    direct = True
-            if direct:  # the complex system R + i u v^T as a whole, real form [[R, -S], [S, R]], S = u v^T
-                m2 = 2 * m
-                for i in range(m):
-                    ui = u[i]
-                    wa = cwork[i, :m2]
-                    wb = cwork[m + i, :m2]
-                    ri = rmat[i, :m]
-                    for j in range(m):
-                        s_ = ui * v[j]
-                        wa[j] = ri[j]
-                        wa[m + j] = -s_
-                        wb[j] = s_
-                        wb[m + j] = ri[j]
-                singular = not lu_factor_real(cwork, m2, piv)
-                if singular:
-                    raise ZeroDivisionError("singular Frank system")
-                for r in range(nr):
-                    xs = sig[r, :m2]
-                    for i in range(m):
-                        b = rhs[i, r] if i < n else 0j
-                        xs[i] = b.real
-                        xs[m + i] = b.imag
-                lu_solve_real(cwork, m2, piv, sig, nr)
-                for r in range(nr):
-                    for j in range(m):
-                        xr[2 * r + 1, j] = sig[r, j]
-                        xr[2 * r + 2, j] = sig[r, m + j]
+                    grown = True
+            if grown:
+                fallback[blk, q] = True
+                continue
             for r in range(nr):
                 sa = xr[2 * r + 1, :m]
                 sb = xr[2 * r + 2, :m]
@@ -810,6 +887,35 @@ def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, 
                     pi_ = pmat[i, :m]
                     phi_out[i, r] += c * complex(_dot(pi_, sa) - up[i] * t.imag,
                                                  _dot(pi_, sb) + up[i] * t.real)
+
+
+def _solve_fallback(n, kks, rhs_s, rhs_a, lo, weight, mats, phi_s, phi_a, h_s, h_a, fallback):
+    """The systems that :func:`_solve_block` marked in ``fallback`` (its real part R near-singular),
+    solved as complex systems ``(R + i u v^T) sigma = b`` by ``np.linalg.solve`` (LAPACK's LU with
+    partial pivoting: the accuracy of a direct solve) and added to the outputs as there."""
+    rm_s, rm_a, pm_s, pm_a, uu_s, uu_a, uup_s, uup_a, vv_s, vv_a = mats
+    nf = rm_s.shape[1]
+    for blk, q in zip(*np.nonzero(fallback), strict=True):
+        w = lo + int(blk)
+        x = weight[w]
+        m = n if q < 2 else nf
+        c = 1.0 - x if q < 2 else x
+        even = q % 2 == 0
+        rmat, u, v, pmat, up = ((rm_s, uu_s, vv_s, pm_s, uup_s) if even else (rm_a, uu_a, vv_a, pm_a, uup_a))
+        rhs = (rhs_s if even else rhs_a)
+        rhs = rhs[w if rhs.shape[0] > 1 else 0]
+        hf = complex(0.0, -2.0 * TWO_PI / kks[w]) if even else complex(2.0 * TWO_PI / kks[w], 0.0)
+        vm = v[blk, :m]
+        a = rmat[blk, :m, :m] + 1j * np.outer(u[blk, :m], vm)
+        b = np.zeros((m, rhs.shape[1]), dtype=complex)
+        b[:n] = rhs
+        try:
+            sig = np.linalg.solve(a, b)
+        except np.linalg.LinAlgError:
+            raise ZeroDivisionError("singular Frank system") from None
+        t = vm @ sig
+        (h_s if even else h_a)[w] += c * (hf * t)
+        (phi_s if even else phi_a)[w] += c * (pmat[blk, :, :m] @ sig + 1j * np.outer(up[blk], t))
 
 
 def frank_fast_kernel(vy, vz, curv, lid_y, lid_on, lid_full, kks, rhs_s, rhs_a, table):
