@@ -62,6 +62,7 @@ def main() -> None:
 
     bench_strip.cli_warm()
     cli_variants(bench_strip.PDSTRIP_CLI)
+    phase_breakdown(bench_strip.PDSTRIP_CLI)
     import_breakdown(bench_strip.PDSTRIP_CLI)
 
 
@@ -97,6 +98,65 @@ def cli_variants(argv: list[str], repeat: int = 3) -> None:
                     best[name] = min(best.get(name, float("inf")), _children_cpu() - c0)
     print(f"rao process (quiet), CPU best of {repeat}: "
           + ", ".join(f"{k} {v:.3f} s" for k, v in best.items()))
+
+
+_PHASES = """
+import json, sys, time
+if sys.argv[1] == "hide":
+    sys.modules["dask"] = None
+marks, last = {}, time.process_time()
+def mark(name):
+    global last
+    now = time.process_time()
+    marks[name] = now - last
+    last = now
+import numpy
+mark("numpy")
+import pandas, xarray
+mark("pandas + xarray")
+import numba
+mark("numba")
+import scipy.interpolate
+mark("scipy.interpolate (with linalg, optimize)")
+import netCDF4, shapely
+mark("netCDF4, shapely")
+import striptheory.api, striptheory.cli
+mark("striptheory")
+from numba.core.registry import cpu_target
+cpu_target.target_context.refresh()
+mark("numba target set-up (first cached kernel)")
+assert striptheory.cli.main(sys.argv[2:]) == 0
+mark("the run (work, cache loading, files)")
+marks["dask imported"] = float(sys.modules.get("dask") is not None)
+print(json.dumps(marks))
+"""
+
+
+def phase_breakdown(argv: list[str], repeat: int = 3) -> None:
+    """CPU of the phases of the warm ``rao`` process (best of ``repeat`` each; dask hidden and as
+    installed): the imports the run needs in order, numba's target set-up (which every process with a
+    cached kernel pays before loading it), then the run itself. What lies below the work: the imports
+    and the target set-up, the floor of the whole-process figure with these libraries."""
+    import json
+    import os
+    import tempfile
+
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import bench_strip
+
+    for variant in ("hide", "installed"):
+        best: dict[str, float] = {}
+        with tempfile.TemporaryDirectory() as out:
+            for _ in range(repeat):
+                res = subprocess.run([sys.executable, "-c", _PHASES, variant, *argv, "--quiet", "-o",
+                                      f"{out}/r.nc"], check=True, capture_output=True, text=True,
+                                     env=bench_strip.installed_env())
+                for k, v in json.loads(res.stdout.strip().splitlines()[-1]).items():
+                    best[k] = min(best.get(k, float("inf")), v)
+        dask = "imported" if best.pop("dask imported") else "not imported"
+        name = "dask hidden" if variant == "hide" else "as installed"
+        print(f"rao process phases, CPU best of {repeat} ({name}, dask {dask}): "
+              + ", ".join(f"{k} {v:.3f} s" for k, v in best.items()) + f"; sum {sum(best.values()):.3f} s")
 
 
 def import_breakdown(argv: list[str]) -> None:

@@ -1,7 +1,5 @@
 """``python -m striptheory ...``: the ``striptheory`` command line."""
 
-import sys
+from striptheory.cli import run_command_line
 
-from striptheory.cli import main
-
-sys.exit(main())
+run_command_line()

@@ -12,7 +12,7 @@ Bad input raises :class:`striptheory.errors.InputError`, which is printed as one
 exit code 2.
 
 The same entry point runs as ``striptheory``, ``python -m striptheory`` and, in a source checkout,
-``python cli.py``.
+``python cli.py``; as a program it ends without the interpreter's tear-down (:func:`run_command_line`).
 """
 
 from __future__ import annotations
@@ -129,6 +129,37 @@ def main(argv: list[str] | None = None) -> int:
         raise
 
 
+def run_command_line() -> None:
+    """The ``striptheory`` program (the console script, ``python -m striptheory``): :func:`main` on
+    ``sys.argv``, then the process ends without the interpreter's tear-down.
+
+    Freeing every object of a finished run (numba's and LLVM's, pandas', xarray's, a garbage
+    collection) costs 0.2-0.4 s of CPU after a small ``rao`` run, a fifth of the process
+    (docs/startup.md). What an ordinary exit does that can matter is done first: it waits for other
+    (non-daemon) threads, so with one alive the exit is the ordinary one; the exit handlers run
+    (``atexit``: logging's, ``weakref.finalize`` ones such as temporary folders, the libraries' own)
+    and stdout and stderr are flushed; then ``os._exit`` with main's exit code (as mypy's
+    ``--fast-exit`` does). An exception out of :func:`main` (argparse's exit for ``--help``, a bug's
+    traceback) leaves the ordinary way. :func:`main` itself returns (tests, scripts).
+    """
+    import atexit
+    import os
+    import threading
+
+    code = main()
+    others = [t for t in threading.enumerate() if t is not threading.main_thread() and not t.daemon]
+    run_exit_handlers = getattr(atexit, "_run_exitfuncs", None)  # CPython's own (undocumented)
+    if others or run_exit_handlers is None:
+        sys.exit(code)
+    run_exit_handlers()
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except (OSError, ValueError):  # a closed or broken pipe: the ordinary exit reports it
+        sys.exit(code)
+    os._exit(code)
+
+
 def _main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
     parser = build_parser(argv)
@@ -153,4 +184,4 @@ def _main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run_command_line()
