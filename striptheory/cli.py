@@ -129,6 +129,10 @@ def main(argv: list[str] | None = None) -> int:
         raise
 
 
+#: the collector's threshold for its youngest generation in the program (:func:`run_command_line`)
+_GC_YOUNG = 10_000
+
+
 def run_command_line() -> None:
     """The ``striptheory`` program (the console script, ``python -m striptheory``): :func:`main` on
     ``sys.argv``, then the process ends without the interpreter's tear-down.
@@ -140,12 +144,19 @@ def run_command_line() -> None:
     (``atexit``: logging's, ``weakref.finalize`` ones such as temporary folders, the libraries' own)
     and stdout and stderr are flushed; then ``os._exit`` with main's exit code (as mypy's
     ``--fast-exit`` does). An exception out of :func:`main` (argparse's exit for ``--help``, a bug's
-    traceback) leaves the ordinary way. :func:`main` itself returns (tests, scripts).
+    traceback) leaves the ordinary way. :func:`main` itself returns (tests, scripts). The garbage
+    collector's youngest generation is collected every :data:`_GC_YOUNG` allocations instead of 700.
     """
     import atexit
+    import gc
     import os
     import threading
 
+    # A run's imports make ~170 000 long-lived objects; the collector's young generation, every 700
+    # allocations by default, scans them again and again: 0.2 s of a small rao process, 0.1 s at
+    # 10 000 (young garbage waits for that many allocations: bounded, and rare in numpy code).
+    young, *older = gc.get_threshold()
+    gc.set_threshold(max(young, _GC_YOUNG), *older)
     code = main()
     others = [t for t in threading.enumerate() if t is not threading.main_thread() and not t.daemon]
     run_exit_handlers = getattr(atexit, "_run_exitfuncs", None)  # CPython's own (undocumented)
