@@ -183,3 +183,7 @@ def import_breakdown(argv: list[str]) -> None:
     print(f"imports of that process: {total / 1e6:.2f} s wall in all, of which "
           + ", ".join(f"{k} {v / 1e6:.2f} s" for k, v in sorted(found.items(), key=lambda kv: -kv[1]))
           + " (nested: a package's time includes what it imports)")
+
+
+if __name__ == "__main__":
+    main()
