@@ -101,7 +101,8 @@ def cli_variants(argv: list[str], repeat: int = 3) -> None:
 
 
 _PHASES = """
-import json, sys, time
+import gc, json, sys, time
+gc.set_threshold(10_000, *gc.get_threshold()[1:])  # as the program does (striptheory.cli._GC_YOUNG)
 if sys.argv[1] == "hide":
     sys.modules["dask"] = None
 marks, last = {}, time.process_time()
@@ -135,8 +136,9 @@ print(json.dumps(marks))
 def phase_breakdown(argv: list[str], repeat: int = 3) -> None:
     """CPU of the phases of the warm ``rao`` process (best of ``repeat`` each; dask hidden and as
     installed): the imports the run needs in order, numba's target set-up (which every process with a
-    cached kernel pays before loading it), then the run itself. What lies below the work: the imports
-    and the target set-up, the floor of the whole-process figure with these libraries."""
+    cached kernel pays before loading it), then the run itself (the tear-down, which the program skips,
+    is not in it). What lies below the work: the imports and the target set-up, the floor of the
+    whole-process figure with these libraries."""
     import json
     import os
     import tempfile
