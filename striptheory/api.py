@@ -377,8 +377,7 @@ def _section_kernels(method: str) -> list:
     """The numba entry kernels a 2-D method compiles on its first call (for the compile notice)."""
     import importlib
 
-    names = {"frank": [("frank_fast", "rankine_hull_both"), ("frank_fast", "_assemble_block"),
-                       ("frank_fast", "_solve_block")],
+    names = {"frank": [("frank_fast", "_assemble_block"), ("frank_fast", "_solve_block")],
              "lewis": [("multipole", "basis_potential"), ("multipole", "basis_normal")]}.get(method, [])
     kernels = []
     for mod, name in names:
