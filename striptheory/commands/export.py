@@ -27,8 +27,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--length-scale", type=float, default=1.0, help="WAMIT ULEN [m] (default 1)")
     parser.add_argument("--irf-duration", type=float, default=40.0, help="length of K(t) [s]")
     parser.add_argument("--irf-dt", type=float, default=0.05, help="step of K(t) [s]")
-    parser.add_argument("--ss-tol", type=float, default=0.005,
-                        help="state-space fit relative error target per entry (default 0.5 %%)")
+    parser.add_argument("--ss-tol", type=float, default=0.002,
+                        help="state-space fit relative error target per entry (default 0.2 %%)")
     parser.add_argument("--ss-max-order", type=int, default=10, help="largest state-space order per entry")
     parser.add_argument("-o", "--output", required=True, help="output prefix (wamit) or file (bemio, netcdf)")
 

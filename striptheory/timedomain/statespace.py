@@ -270,13 +270,25 @@ def _modal_realisation(p, q, poles, w_s):
     return w_s * a, w_s * b, c
 
 
+#: the pole bound of :func:`fit_siso`: an order whose fit has a pole oscillating below the lowest data
+#: frequency with a damping ratio ``-Re p / |p|`` below this is not accepted (the next order is tried;
+#: if every order has one, the best of them is kept). Nothing constrains such a resonance: with
+#: ``tol`` 0.002 the Series 60 heave entry at Fn 0.3 (radiation grid from 0.52 rad/s) took order 10
+#: with a pole at -0.0002 + 0.344i 1/s (damping ratio 6e-4, A33 - A_inf 16 x its value at 0.52 rad/s
+#: there), which the U^2 speed memory turned into an unstable heave-pitch mode (+5e-4 1/s); the
+#: physical poles of a ship's radiation kernels have damping ratios of order 0.1 to 1
+POLE_MIN_DAMPING = 0.05
+
+
 def fit_siso(omega, k_data, *, tol: float = 0.03, max_order: int = 10, min_order: int = 2,
              zero_at_origin: bool | None = None, i: int = 0, j: int = 0, weight=None) -> PairFit:
     """Fit one entry ``K(i w)`` (complex, on ``omega``) by a stable rational model (module docstring).
 
     ``zero_at_origin=None`` chooses ``P(0) = 0`` when ``|K(i w_min)|`` is below 5 % of ``max |K|``.
     ``weight`` (one per frequency, default 1) weights the least squares and the error
-    ``||weight (K_fit - K)|| / ||weight K||``.
+    ``||weight (K_fit - K)|| / ||weight K||``; the frequencies with less than the largest weight are
+    taken as a continuation below the data (the pole bound, :data:`POLE_MIN_DAMPING`, applies below
+    the lowest of the others).
     """
     w = np.asarray(omega, dtype=float)
     k = np.asarray(k_data, dtype=complex)
@@ -294,7 +306,9 @@ def fit_siso(omega, k_data, *, tol: float = 0.03, max_order: int = 10, min_order
     s = 1j * w / w_s
     if zero_at_origin is None:
         zero_at_origin = bool(np.abs(k[np.argmin(w)]) < 0.05 * np.max(np.abs(k)))
-    best = None
+    # the lowest frequency of the data proper (points weighted less are the continuation below the grid)
+    w_data = float(np.min(w[pw >= np.max(pw)]))
+    best = rejected = None
     for n in range(max(min_order, 2 if zero_at_origin else 1), max_order + 1):
         poles = _fit_order(s, k, n, zero_at_origin, point_weight=pw)
         p, q = _refit_numerator(s, k, poles, zero_at_origin, point_weight=pw)
@@ -302,10 +316,18 @@ def fit_siso(omega, k_data, *, tol: float = 0.03, max_order: int = 10, min_order
         err = float(np.linalg.norm(pw * (_ss_response(a, b, c, w) - k)) / norm)
         if not np.isfinite(err):
             continue
+        lam = np.linalg.eigvals(a)
+        fit = PairFit(i, j, a, b, c, a.shape[0], err, lam)
+        if np.any((np.abs(lam.imag) < w_data) & (-lam.real < POLE_MIN_DAMPING * np.abs(lam))):
+            # a lightly damped resonance below the data: nothing constrains it (the pole bound)
+            if rejected is None or err < rejected.error:
+                rejected = fit
+            continue
         if best is None or err < best.error:
-            best = PairFit(i, j, a, b, c, a.shape[0], err, np.linalg.eigvals(a))
+            best = fit
         if err <= tol:
             break
+    best = best or rejected
     if best is None:
         raise InputError(f"state-space fit of K[{i + 1},{j + 1}] failed at every order")
     return best
@@ -393,8 +415,11 @@ def _low_frequency_continuation(omega, added_mass, damping, w_low):
 #: coupled system are far more sensitive to a coupling's error than the entry's own norm says (a small
 #: yaw response is a near-cancellation of sway-driven and wave-driven yaw), so every entry is fitted
 #: to 0.5 %: worst beam-sea error 1.1 % (S-175) and 0.9 % (Series 60), orders up to 8, 61 and 85
-#: states instead of 48 and 60 (docs/timedomain.md, "State-space radiation")
-STATESPACE_TOL = 0.005
+#: states instead of 48 and 60. 0.5 % still left the S-175's zero-speed sway and yaw entries 1-2 % off
+#: near the bottom of the grid (the norm is dominated by the peak), which the small beam-sea yaw at
+#: speed amplified to 4-8 %; 0.2 % (with the radiation grid reaching below the waves) passes those
+#: cells: S-175 90 states, Series 60 114 at zero speed (docs/timedomain.md, acceptance matrix, h12n)
+STATESPACE_TOL = 0.002
 
 
 #: least-squares weight of the continued points below the grid (fit_radiation_statespace), relative to 1
@@ -419,7 +444,7 @@ def fit_radiation_statespace(omega, added_mass, damping, added_mass_inf, damping
     added_mass, damping : (n, 6, 6) A(w) and B(w).
     added_mass_inf, damping_inf : (6, 6) A(inf) and B(inf) (B(inf) = 0 by default).
     tol : target relative error per entry (``||K_fit - K|| / ||K||`` on the grid; default
-        :data:`STATESPACE_TOL`, 0.5 %).
+        :data:`STATESPACE_TOL`, 0.2 %).
     max_order : largest order tried per entry.
     threshold : entries with ``max |K_ij| < threshold * sqrt(max|K_ii| max|K_jj|)`` are left out
         (structural zeros, e.g. the sway-heave coupling of a symmetric ship).
