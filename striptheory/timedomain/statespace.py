@@ -271,13 +271,21 @@ def _modal_realisation(p, q, poles, w_s):
 
 
 #: the pole bound of :func:`fit_siso`: an order whose fit has a pole oscillating below the lowest data
-#: frequency with a damping ratio ``-Re p / |p|`` below this is not accepted (the next order is tried;
+#: frequency with a damping ratio ``-Re p / |p|`` below this (or one faster than ``POLE_MAX_FACTOR``
+#: x the highest frequency) is not accepted (the next order is tried;
 #: if every order has one, the best of them is kept). Nothing constrains such a resonance: with
 #: ``tol`` 0.002 the Series 60 heave entry at Fn 0.3 (radiation grid from 0.52 rad/s) took order 10
 #: with a pole at -0.0002 + 0.344i 1/s (damping ratio 6e-4, A33 - A_inf 16 x its value at 0.52 rad/s
 #: there), which the U^2 speed memory turned into an unstable heave-pitch mode (+5e-4 1/s); the
 #: physical poles of a ship's radiation kernels have damping ratios of order 0.1 to 1
 POLE_MIN_DAMPING = 0.05
+
+#: the other half of the pole bound: no pole faster than this times the highest data frequency (the
+#: fitted hulls' fastest poles are 4-8 x it). With ``tol`` 0.002 a kernel that grows at high frequency
+#: (a stored A(inf) off by half the entry's scale, tests/test_timedomain_trust.py) was fitted at order 8
+#: with a pole at 210 x the highest frequency (1050 1/s: RK4 needs dt < 0.0024 s); bounded, order 5
+#: with 9 x (46 1/s), as the 0.005 fit
+POLE_MAX_FACTOR = 20.0
 
 
 def fit_siso(omega, k_data, *, tol: float = 0.03, max_order: int = 10, min_order: int = 2,
@@ -288,7 +296,7 @@ def fit_siso(omega, k_data, *, tol: float = 0.03, max_order: int = 10, min_order
     ``weight`` (one per frequency, default 1) weights the least squares and the error
     ``||weight (K_fit - K)|| / ||weight K||``; the frequencies with less than the largest weight are
     taken as a continuation below the data (the pole bound, :data:`POLE_MIN_DAMPING`, applies below
-    the lowest of the others).
+    the lowest of the others; no pole faster than :data:`POLE_MAX_FACTOR` x ``max(omega)``).
     """
     w = np.asarray(omega, dtype=float)
     k = np.asarray(k_data, dtype=complex)
@@ -318,8 +326,10 @@ def fit_siso(omega, k_data, *, tol: float = 0.03, max_order: int = 10, min_order
             continue
         lam = np.linalg.eigvals(a)
         fit = PairFit(i, j, a, b, c, a.shape[0], err, lam)
-        if np.any((np.abs(lam.imag) < w_data) & (-lam.real < POLE_MIN_DAMPING * np.abs(lam))):
-            # a lightly damped resonance below the data: nothing constrains it (the pole bound)
+        if (np.any((np.abs(lam.imag) < w_data) & (-lam.real < POLE_MIN_DAMPING * np.abs(lam)))
+                or np.max(np.abs(lam)) > POLE_MAX_FACTOR * w_s):
+            # a lightly damped resonance below the data, or a pole far above them: nothing constrains
+            # them (the pole bound)
             if rejected is None or err < rejected.error:
                 rejected = fit
             continue
