@@ -75,15 +75,54 @@ def peak_frequencies(omega, rao_abs, n=5):
     return np.asarray(omega[lo:lo + n], dtype=float)
 
 
-def radiation_grid(omega):
+def radiation_grid(omega, lowest=None):
     """Encounter frequencies of the radiation dataset at speed: the wave grid ``omega`` (its coefficients
-    unchanged, so the reference is the same) and ``RADIATION_LOW_POINTS`` points below it, evenly spaced
-    from ``RADIATION_LOW_FACTOR`` x its lowest: data for the fit and the kernel under the lowest judged
-    encounter frequency, which is otherwise the bottom of the grid (docs/timedomain.md, h12m; 0.5 x made
-    the S-175 at Fn 0.3 unstable in beam seas)."""
+    unchanged, so the reference is the same) and points below it.
+
+    ``lowest`` None (or not below the grid): ``RADIATION_LOW_POINTS`` points evenly spaced from
+    ``RADIATION_LOW_FACTOR`` x the grid's lowest frequency: data for the fit and the kernel under the
+    lowest judged encounter frequency, which is otherwise the bottom of the grid (docs/timedomain.md,
+    h12m; 0.5 x made the S-175 at Fn 0.3 unstable in beam seas). ``lowest`` below the grid (the lowest
+    encounter frequency a condition judges, e.g. following seas at speed): the grid continued down with
+    its own lowest spacing to ``RADIATION_LOW_FACTOR`` x ``lowest``, so that the judged points lie inside
+    data as dense as the wave grid's (the reference interpolates the coefficients there)."""
     w = np.sort(np.asarray(omega, dtype=float))
-    low = np.linspace(RADIATION_LOW_FACTOR * w[0], w[0], RADIATION_LOW_POINTS + 1)[:-1]
-    return np.concatenate([low, w])
+    if lowest is None or float(lowest) >= w[0]:
+        low = np.linspace(RADIATION_LOW_FACTOR * w[0], w[0], RADIATION_LOW_POINTS + 1)[:-1]
+        return np.concatenate([low, w])
+    bottom = RADIATION_LOW_FACTOR * float(lowest)
+    n = int(np.ceil((w[0] - bottom) / (w[1] - w[0])))
+    return np.concatenate([np.linspace(bottom, w[0], n + 1)[:-1], w])
+
+
+def judged_frequencies(w, rao, beta):
+    """The wave frequencies a condition may judge (five grid frequencies around the |RAO| peak of each
+    resonant mode the heading excites, united); ``rao`` (n_omega, 6) on ``w``."""
+    head = float(np.degrees(beta))
+    modes = [2, 4] if head in (0.0, 180.0) else [2, 3, 4]
+    return np.unique(np.concatenate([peak_frequencies(w, np.abs(rao[:, d])) for d in modes]))
+
+
+def candidate_encounter(model, w, rao, beta):
+    """The encounter frequencies ``>= MIN_ENCOUNTER`` of the condition's candidate points
+    (``judged_frequencies``), ascending."""
+    we = np.asarray(model.encounter_frequency(judged_frequencies(w, rao, beta), beta), dtype=float)
+    return np.sort(we[we >= MIN_ENCOUNTER])
+
+
+def own_radiation_grid(model, w, rao, beta):
+    """The lowest encounter frequency a condition at speed judges below the wave grid, or None: set only
+    when every candidate point lies below the wave grid's lowest frequency (following seas at Fn 0.3,
+    where ``w_e <= g / (4 U)``), which would otherwise judge nothing; the condition then gets its own
+    radiation grid, ``radiation_grid(w, lowest)``. Conditions with points on the wave grid keep the
+    common grid (their points below it stay dropped): extending them changes the form that runs (the
+    S-175 at Fn 0.3 in quartering seas: with data from 0.152 rad/s the speed coefficients no longer
+    follow the STF terms to 1 %, and the simulation falls back to the single kernel; docs/timedomain.md,
+    h12n)."""
+    we = candidate_encounter(model, w, rao, beta)
+    if len(we) and float(we[-1]) < float(np.min(w)):
+        return float(we[0])
+    return None
 
 
 def harmonic_amplitudes(time, signal, omegas, t_start):
@@ -137,21 +176,23 @@ def frequency_domain_response(model, omega, beta, b_visc):
     return np.linalg.solve(z, model.excitation_at(np.array([omega]), beta)[0])
 
 
-def _condition(sim, seastate, model, ds, sub, w, beta, u, method, roll_damping, peak=None):
+def _condition(sim, seastate, model, ds, sub, w, beta, u, method, roll_damping, peak=None, *,
+               judge_from=None):
     """One simulation with all frequencies; returns (rows, message). ``peak`` (6,): the modes' largest
-    |RAO| over the condition's headings (default: this heading's)."""
+    |RAO| over the condition's headings (default: this heading's). ``judge_from``: the lowest encounter
+    frequency judged (default the wave grid's lowest; lower only where the model's radiation grid was
+    continued down to it at the grid's spacing, ``radiation_grid(w, lowest)``)."""
     from striptheory.errors import InputError
     from striptheory.seastate import WaveComponents
 
     rao = sub["RAO"].transpose("omega", "influenced_dof").values
-    head = float(np.degrees(beta))
-    modes = [2, 4] if head in (0.0, 180.0) else [2, 3, 4]
-    freqs = np.unique(np.concatenate([peak_frequencies(w, np.abs(rao[:, d])) for d in modes]))
+    freqs = judged_frequencies(w, rao, beta)
     we = np.asarray(model.encounter_frequency(freqs, beta), dtype=float)
     keep, used = [], []
-    # the reference needs the data there (the wave grid: the points the radiation grid adds below it
-    # are not judged)
-    lowest = max(MIN_ENCOUNTER, float(np.min(w)), float(model.radiation_omega.min()))
+    # the reference needs the data there (the wave grid, or the grid continued at its spacing: the two
+    # points the default radiation grid adds below the wave grid are not judged)
+    bottom = float(np.min(w)) if judge_from is None else float(judge_from)
+    lowest = max(MIN_ENCOUNTER, bottom, float(model.radiation_omega.min()))
     for k in np.argsort(we):
         if we[k] < lowest or any(abs(we[k] - x) < MIN_SEPARATION for x in used):
             continue
@@ -254,11 +295,25 @@ def run(outdir: Path) -> CaseResult:
             for head in HEADINGS:
                 beta = np.radians(head)
                 sub = ds.isel(forward_speed=0).sel(wave_direction=beta, method="nearest")
+                cmodel, judge_from, grid_note = model, None, ""
+                low = (own_radiation_grid(model, w, sub["RAO"].transpose("omega", "influenced_dof").values,
+                                          beta) if u > 0 else None)
+                if low is not None:  # every point below the wave grid (following seas at Fn 0.3): this
+                    # condition's radiation grid reaches 0.75 x below them
+                    grid = radiation_grid(w, low)
+                    with warnings.catch_warnings():
+                        warnings.simplefilter("ignore")
+                        crad = radiation_dataset(hull, omega=grid, forward_speed=u)
+                    cmodel = sim.CumminsModel.from_dataset(ds, radiation=crad)
+                    judge_from = low
+                    grid_note = (f"; radiation grid from {grid[0]:.3f} rad/s ({len(grid) - len(w)} points "
+                                 f"below the waves' {w.min():.3f})")
                 for method in METHODS:
                     cond = f"{hull_name} Fn={fn:g} beta={head:g} {method}"
-                    rows, note = _condition(sim, seastate, model, ds, sub, w, beta, u, method,
+                    rows, note = _condition(sim, seastate, cmodel, ds, sub, w, beta, u, method,
                                             lambda f, b=beta, d_=ds, v=u: _dataset_roll_damping(d_, f, b, v),
-                                            peak)
+                                            peak, judge_from=judge_from)
+                    note += grid_note
                     notes.append((cond, note))
                     if not rows:
                         res.add(cond, note[:60], 1.0, 0.0, note=note)
