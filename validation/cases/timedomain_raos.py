@@ -13,7 +13,14 @@ seas) or below ``MIN_ENCOUNTER`` (where the RAO is not a steady response) or bel
 grid (the reference would extrapolate the coefficients; following seas at speed) are left out and
 counted. At speed the radiation dataset is computed on the default grid's frequencies taken as
 encounter frequencies and two more below them, down to 0.75 x the lowest (``radiation_grid``: data
-under the lowest judged encounter frequency for the fit and the kernel; those points are not judged)
+under the lowest judged encounter frequency for the fit and the kernel; those points are not judged).
+A condition whose every point lies below the wave grid (following seas at Fn 0.3: for ``w < g / U``
+the encounter frequency is at most ``g / (4 U)``, 0.52 rad/s for the Series 60 and 0.20 for the
+S-175, below the heave and pitch resonances; the grid's |RAO| peaks lie there, so the points are the
+five wave frequencies around each peak, not a resonance; negative encounter frequencies, ``w > g / U``,
+are not judged) gets its own radiation grid, continued at the wave grid's spacing down to 0.75 x its
+lowest encounter frequency (``radiation_grid(w, lowest)``, ``own_radiation_grid``), and those points
+are judged
 (a grid reaching down to 0.1 rad/s was tried: with it no unfiltered heading
 keeping of 120, 60 or 30 s stabilised the Series 60 at Fn 0.2, +0.034 1/s, a sway-yaw mode; with the
 filtered autopilot a grid extended to 0.5 x its lowest frequency passes there, but it does not fix the
