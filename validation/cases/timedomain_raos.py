@@ -270,7 +270,8 @@ def _condition(sim, seastate, model, ds, sub, w, beta, u, method, roll_damping, 
         dev = max(dev, float(np.max(np.abs(x_k - r_k) / scale)))
     note = (f"FD solve vs dataset RAO {100 * dev:.2g} %; {dropped} frequencies dropped; "
             f"duration {duration:.0f} s (ramp {ramp:.0f}, settle {settle:.0f})"
-            + (f", heading keeping {probe.attrs['heading_keeping']}" if u > 0 else ""))
+            + (f", heading keeping {probe.attrs['heading_keeping']}, speed form {out.attrs.get('speed_form')}"
+               if u > 0 else ""))
     return rows, note
 
 
