@@ -82,10 +82,18 @@ def _roll_damping(ds, heading, u):
     return b_visc
 
 
+#: the start of the runs (simulate's ``start``: "steady", the default, or "ramp") and the state-space
+#: fit tolerance (None: simulate's default); set by main()'s --start and --ss-tol
+RUN_OPTIONS = {"start": "steady", "ss_tol": None}
+
+
 def _run(model, waves, duration, method, b_visc, u):
     """One run; at speed the STF form with heading_keeping="auto" (the filtered autopilot designed for
     these waves, else the slowest accepted unfiltered period) and the default speed keeping."""
     kw = {"speed_form": "stf", "heading_keeping": "auto"} if u > 0 else {}
+    kw["start"] = RUN_OPTIONS["start"]
+    if RUN_OPTIONS["ss_tol"] is not None:
+        kw["ss_tol"] = RUN_OPTIONS["ss_tol"]
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         out = sim.simulate(model, waves, duration, 0.05, radiation=method, viscous_damping=b_visc, **kw)
@@ -123,6 +131,15 @@ def steady_std(model, waves, rao, t) -> np.ndarray:
     for k in range(len(we)):
         x += np.real(np.exp(-1j * we[k] * t)[:, None] * zx[k][None, :])
     return x.std(axis=0)
+
+
+def statistics_start(out, model, b_visc, duration) -> float:
+    """Start [s] of the statistics window of a run: 0 after a steady start (the response is steady from
+    t = 0; no component ramped), else the ramp plus the least-damped mode's decay time (at most half
+    the run)."""
+    if out.attrs.get("start") == "steady" and not out.attrs.get("steady_start_components_ramped", 0):
+        return 0.0
+    return float(out.attrs["ramp_time"]) + min(settle_time(model, b_visc), 0.5 * duration)
 
 
 def std_table(duration=3600.0, methods=("statespace", "convolution"), froude=(0.0, 0.2, 0.3),
@@ -170,7 +187,7 @@ def _std_table_hull(name, duration, methods, froude):
                 except InputError as exc:
                     print(f"| {fn:g} | {heading:g} s={spreading} | {method} | refused: {str(exc)[:120]} |")
                     continue
-                start = float(out.attrs["ramp_time"]) + min(settle_time(model, b_visc), 0.5 * duration)
+                start = statistics_start(out, model, b_visc, duration)
                 t = out.time.values
                 late = t >= start
                 x = out.motion.values[late]
@@ -220,8 +237,9 @@ def long_table(hours=3.0, hulls=("series60_cb060", "s175")):
                         else:
                             with warnings.catch_warnings():
                                 warnings.simplefilter("ignore")
+                                extra = {k: v for k, v in RUN_OPTIONS.items() if v is not None}
                                 out = sim.simulate(model, waves, duration, 0.05, radiation=method,
-                                                   viscous_damping=b_visc, speed_form="kernel")
+                                                   viscous_damping=b_visc, speed_form="kernel", **extra)
                     except InputError as exc:
                         print(f"| {name} | {fn:g} | {heading:g} | {method} {form} | "
                               f"refused: {str(exc)[:100]} | | |", flush=True)
@@ -248,7 +266,12 @@ def main(argv=None):
     ap.add_argument("--std-hulls", default="series60_cb060", help="hulls of the standard-deviation table")
     ap.add_argument("--froude", default="0,0.2,0.3", help="Froude numbers of the standard-deviation table")
     ap.add_argument("--skip-std", action="store_true")
+    ap.add_argument("--start", choices=["steady", "ramp"], default="steady",
+                    help="start of the runs (simulate's start: the components' steady state, or the ramp)")
+    ap.add_argument("--ss-tol", type=float, help="state-space fit tolerance (default: simulate's)")
     args = ap.parse_args(argv)
+    RUN_OPTIONS.update(start=args.start, ss_tol=args.ss_tol)
+    print(f"start {args.start}, ss_tol {args.ss_tol if args.ss_tol is not None else 'default'}")
     if not args.skip_std:
         if args.quick:
             std_table(600.0, ("statespace",), (0.0,))

@@ -78,6 +78,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "(peak) frequency and heading, or none",
     )
     parser.add_argument("--roll-quadratic", type=float, default=0.0, help="B44q [N m s^2]")
+    parser.add_argument(
+        "--start", choices=["steady", "ramp"], default=None,
+        help="start of the linear model (docs/timedomain.md): 'steady' (default) the steady state of every "
+        "wave component at t = 0 (motions, velocities, radiation, controller and filter states, the "
+        "convolution's past velocities), so no start-up transient and no drift of surge, sway, yaw; "
+        "'ramp' from rest with the excitation ramped over five of the longest periods (the default with "
+        "--roll-quadratic, which makes the model nonlinear; the --nonlinear model always ramps, 20 s)")
     parser.add_argument("--nonlinear", metavar="HULL",
                         help="run the nonlinear model (docs/pawlowski_nonlinear.md) of this hull (folder or "
                         "hull.toml, with its [loading]); RESULT.nc then supplies the diffraction force "
@@ -176,8 +183,11 @@ def _check_options(args: argparse.Namespace) -> None:
         if not (math.isfinite(period) and period > 0):
             raise InputError(f"--{opt.replace('_', '-')} must be a finite period > 0 [s], "
                              f"{', '.join(repr(w) for w in words)}, got {value!r}")
+    if args.start == "steady" and args.roll_quadratic:
+        raise InputError("--start steady needs a linear model: --roll-quadratic makes it nonlinear "
+                         "(give --start ramp, the default with --roll-quadratic)")
     if args.nonlinear:
-        for opt in ("speed_form", "heading_keeping", "speed_keeping"):
+        for opt in ("speed_form", "heading_keeping", "speed_keeping", "start"):
             if getattr(args, opt) is not None:
                 raise InputError(f"--{opt.replace('_', '-')} is only used by the linear Cummins model, not "
                                  "with --nonlinear HULL (whose surge, sway and yaw are held by weak springs)")
@@ -413,6 +423,7 @@ def run(args: argparse.Namespace) -> int:
             speed_form=speed_form,
             heading_keeping=heading_keeping,
             speed_keeping=speed_keeping,
+            start=args.start,
         )
     except SystemUnstable as exc:
         raise _heading_keeping_advice(exc, args, model.forward_speed) from None

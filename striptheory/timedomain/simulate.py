@@ -445,6 +445,18 @@ def _check_wave_energy_inside(model: CumminsModel, waves: WaveComponents, lost: 
                       "applied (zero excitation there)", stacklevel=3)
 
 
+def _lost_energy(model: CumminsModel, waves: WaveComponents) -> float:
+    """Share of the wave energy outside the dataset's wave frequencies (zero excitation there)."""
+    inside = (waves.omega >= model.excitation_omega.min()) & (waves.omega <= model.excitation_omega.max())
+    return float(np.sum(waves.amplitude[~inside] ** 2) / max(np.sum(waves.amplitude**2), 1e-300))
+
+
+def _subset(waves: WaveComponents, mask) -> WaveComponents:
+    mask = np.asarray(mask, dtype=bool)
+    return WaveComponents(waves.omega[mask], waves.amplitude[mask], waves.phase[mask], waves.direction[mask],
+                          description=waves.description)
+
+
 def _wave_series(model: CumminsModel, waves: WaveComponents, t: np.ndarray, ramp_time: float):
     """Elevation at the moving origin and excitation force at the times t (ramped)."""
     we = model.encounter_frequency(waves.omega, waves.direction)
@@ -463,9 +475,84 @@ def _wave_series(model: CumminsModel, waves: WaveComponents, t: np.ndarray, ramp
     if ramp_time > 0:
         r = ramp_factor(t, ramp_time)
         eta, force = eta * r, force * r[:, None]
-    inside = (waves.omega >= model.excitation_omega.min()) & (waves.omega <= model.excitation_omega.max())
-    lost = float(np.sum(waves.amplitude[~inside] ** 2) / max(np.sum(waves.amplitude**2), 1e-300))
-    return eta, force, lost
+    return eta, force, _lost_energy(model, waves)
+
+
+#: a component whose steady-state solve has a condition number above this (an encounter frequency at or
+#: near a system eigenvalue: w_e = 0 for the modes without restoring and the controllers' integrators)
+#: gets no steady initial state; its excitation is ramped instead (:func:`steady_initial_state`)
+STEADY_CONDITION_LIMIT = 1e12
+
+#: encounter frequencies |w_e| [rad/s] at or below this are w_e = 0 (no steady harmonic state)
+STEADY_ZERO_FREQUENCY = 1e-9
+
+
+def _kernel_transform(kh, dt, s) -> np.ndarray:
+    """The convolution of the integrator (:func:`_history`, :func:`_local`) applied to ``V exp(s t)``,
+    per unit ``V exp(s t)``: ``dt (K_0 / 2 + sum_j K(j dt) exp(-s j dt))``, ``kh`` the samples of K at
+    ``dt / 2``, j up to the kernel's end; (n_s, 6, 6)."""
+    k = np.asarray(kh, dtype=float)[::2]
+    w = np.full(k.shape[0], dt)
+    w[0] = 0.5 * dt
+    lag = np.arange(k.shape[0]) * dt
+    flat = (k * w[:, None, None]).reshape(k.shape[0], -1)
+    return (np.exp(-np.outer(s, lag)) @ flat).reshape(len(s), 6, 6)
+
+
+def steady_initial_state(s, fz, mass, damping, stiffness, memory=None, kernel_transform=None,
+                         condition_limit: float = STEADY_CONDITION_LIMIT, chunk: int = 32):
+    """Steady harmonic response of the linear Cummins system to each forcing ``Re{fz_c exp(s_c t)}``.
+
+    ``Z(s) X = fz`` with ``Z(s) = s^2 mass + s (damping + G(s) + K^(s)) + stiffness``, ``G(s) =
+    C (s - A)^-1 B`` the state-space part ``memory = (A, B, C)`` (radiation fit, speed terms, controller
+    and filter states, all driven by the velocity; None: none) and ``K^(s)`` the convolution's transform
+    (``kernel_transform`` (n, 6, 6) at the ``s``, or None). ``s = -i w_e`` for a component of encounter
+    frequency ``w_e`` (``q(t) = Re{Q exp(-i w_e t)}``).
+
+    Returns ``(X, V, Zs, ok)``: positions, velocities ``s X`` (n, 6), memory states ``(s - A)^-1 B V``
+    (n, n_z), and the mask of the components solved; a component with ``|w_e| <=``
+    STEADY_ZERO_FREQUENCY, within ``max(|s|, 1) / condition_limit`` of an eigenvalue of ``A``, or with
+    a condition number of the equilibrated ``Z`` above ``condition_limit`` (at or near an eigenvalue of
+    the whole system) is not solved (zeros, ``ok`` False).
+    """
+    s = np.asarray(s, dtype=complex)
+    fz = np.asarray(fz, dtype=complex)
+    n = len(s)
+    nz = 0 if memory is None else memory[0].shape[0]
+    x = np.zeros((n, 6), dtype=complex)
+    zs = np.zeros((n, nz), dtype=complex)
+    ok = np.abs(s) > STEADY_ZERO_FREQUENCY
+    if nz:
+        a, b, c = (np.asarray(m, dtype=float) for m in memory)
+        lam = np.linalg.eigvals(a)
+    for i0 in range(0, n, chunk):
+        sl = slice(i0, min(n, i0 + chunk))
+        sc = np.where(ok[sl], s[sl], 1.0)
+        sw = sc[:, None, None]
+        damp = np.broadcast_to(np.asarray(damping, dtype=complex), (len(sc), 6, 6)).copy()
+        w = None
+        if nz:
+            gap = np.min(np.abs(sc[:, None] - lam[None]), axis=1)
+            near = gap <= np.maximum(np.abs(sc), 1.0) / condition_limit
+            ok[sl] &= ~near
+            res = sw * np.eye(nz)[None] - a[None]
+            res[near] = np.eye(nz)
+            w = np.linalg.solve(res, np.broadcast_to(b, (len(sc),) + b.shape))  # (n, nz, 6)
+            damp += c[None] @ w
+        if kernel_transform is not None:
+            damp += kernel_transform[sl]
+        z = sw**2 * np.asarray(mass, dtype=float)[None] + sw * damp + np.asarray(stiffness, dtype=float)[None]
+        d = np.sqrt(np.maximum(np.abs(np.diagonal(z, axis1=1, axis2=2)), 1e-300))  # equilibrated: the
+        # units of the DOFs do not count, only a near-singular system does
+        good = np.linalg.cond(z / (d[:, :, None] * d[:, None, :])) < condition_limit
+        ok[sl] &= good
+        z[~ok[sl]] = np.eye(6)
+        xs = np.linalg.solve(z, fz[sl][..., None])[..., 0]
+        xs[~ok[sl]] = 0.0
+        x[sl] = xs
+        if nz:
+            zs[sl] = np.einsum("kij,kj->ki", w, sc[:, None] * xs)
+    return x, s[:, None] * x, zs, ok
 
 
 def ramp_factor(t, ramp_time: float) -> np.ndarray:
@@ -565,7 +652,8 @@ def simulate(model: CumminsModel | xr.Dataset, waves: WaveComponents, duration: 
              ss_tol: float = STATESPACE_TOL, ss_max_order: int = 10, output_every: int = 1,
              motion_limit=None, speed_form: str | None = None,
              added_mass_inf: str | None = None, heading_keeping: float | str | None = "auto",
-             heading_keeping_damping: float = 0.7, speed_keeping: float | str | None = "auto") -> xr.Dataset:
+             heading_keeping_damping: float = 0.7, speed_keeping: float | str | None = "auto",
+             start: str | None = None) -> xr.Dataset:
     """Simulate the Cummins equation in the given waves.
 
     Parameters
@@ -672,7 +760,8 @@ def simulate(model: CumminsModel | xr.Dataset, waves: WaveComponents, duration: 
                           ramp_time=ramp_time, kernel_duration=kernel_duration, statespace=statespace,
                           ss_tol=ss_tol, ss_max_order=ss_max_order, output_every=output_every,
                           motion_limit=motion_limit, speed_form=speed_form, added_mass_inf=added_mass_inf,
-                          heading_keeping_damping=heading_keeping_damping, speed_keeping=speed_keeping)
+                          heading_keeping_damping=heading_keeping_damping, speed_keeping=speed_keeping,
+                          start=start)
             last = None
             for period in ("filtered", *AUTO_HEADING_KEEPING):
                 try:
@@ -700,9 +789,17 @@ def simulate(model: CumminsModel | xr.Dataset, waves: WaveComponents, duration: 
         raise InputError(f"radiation must be 'statespace' or 'convolution', got {radiation!r}")
     nsteps = int(round(duration / dt))
     t_half = np.arange(2 * nsteps + 1) * (0.5 * dt)
+    linear = extra_force is None and float(roll_quadratic_damping) == 0.0
+    if start is None:  # the steady start for a linear model whose ramp is not asked for
+        start = "steady" if linear and ramp_time is None else "ramp"
+    if start not in ("steady", "ramp"):
+        raise InputError(f"start must be 'steady' or 'ramp', got {start!r}")
+    if start == "steady" and not linear:
+        raise InputError("start='steady' needs a linear model (no extra_force, no roll_quadratic_damping): "
+                         "its steady state is not a sum of harmonic responses; use start='ramp'")
     if ramp_time is None:
         ramp_time = default_ramp_time(model, waves)
-    eta, force, lost = _wave_series(model, waves, t_half, float(ramp_time))
+    lost = _lost_energy(model, waves)
     _check_wave_energy_inside(model, waves, lost)
     b_visc = np.zeros((6, 6)) if viscous_damping is None else np.asarray(viscous_damping, dtype=float)
     if b_visc.shape != (6, 6):
@@ -868,23 +965,64 @@ def simulate(model: CumminsModel | xr.Dataset, waves: WaveComponents, duration: 
     integrate = _rk4 if extra_force is None else _rk4.py_func
     from striptheory.interrupts import compiled_section
 
-    xs, vs, acc = np.zeros((nsteps + 1, 6)), np.zeros((nsteps + 1, 6)), np.zeros((nsteps + 1, 6))
-    xs[0], vs[0] = x0, v0
     z = np.zeros(ss[0].shape[0])
-    done = 0
+    n_pre = 0  # steps of steady velocity history before t = 0 (the convolution's memory reads them)
+    if start == "steady":
+        mem = None if ss[0].shape[0] == 0 else ss
+        s_c = -1j * np.asarray(model.encounter_frequency(waves.omega, waves.direction), dtype=float)
+        fz = waves.complex_amplitude[:, None] * model.excitation_at(waves.omega, waves.direction)
+        khat = _kernel_transform(kh, dt, s_c) if kind == _CONVOLUTION else None
+        xc, vc, zc, solved = steady_initial_state(s_c, fz, model.inertia + a_inf, blin, stiffness, mem, khat)
+        solved |= ~np.any(np.abs(fz) > 0, axis=1)  # no force: at rest is its steady state
+        x0, v0 = np.real(xc.sum(axis=0)), np.real(vc.sum(axis=0))
+        z = np.ascontiguousarray(np.real(zc.sum(axis=0)))
+        if kind == _CONVOLUTION:
+            n_pre = (kh.shape[0] - 1) // 2 + 2
+        steady_part = _subset(waves, solved)
+        eta, force, _ = _wave_series(model, steady_part, t_half, 0.0)
+        n_ramped = int(np.sum(~solved))
+        if n_ramped:
+            ramped = _subset(waves, ~solved)
+            we_r = np.abs(model.encounter_frequency(ramped.omega, ramped.direction))
+            freqs = ", ".join(f"{w:.3g}" for w in np.unique(we_r)[:5])
+            warnings.warn(f"start='steady': {n_ramped} of {len(solved)} wave component(s) (encounter "
+                          f"frequencies {freqs} rad/s) are at or near an eigenvalue of the system (w_e = 0 "
+                          "for a mode without restoring or a controller's integrator): their excitation is "
+                          f"ramped over {float(ramp_time):.3g} s instead (a start-up transient)",
+                          stacklevel=2)
+            eta_r, force_r, _ = _wave_series(model, ramped, t_half, float(ramp_time))
+            eta, force = eta + eta_r, force + force_r
+        else:
+            ramp_time = 0.0
+        attrs.update(start="steady", steady_start_components_ramped=n_ramped)
+    else:
+        eta, force, _ = _wave_series(model, waves, t_half, float(ramp_time))
+        attrs.update(start="ramp")
+    ntot = n_pre + nsteps
+    xs, vs, acc = np.zeros((ntot + 1, 6)), np.zeros((ntot + 1, 6)), np.zeros((ntot + 1, 6))
+    xs[n_pre], vs[n_pre] = x0, v0
+    if n_pre:  # the steady velocity (and position) history before t = 0
+        t_pre = (np.arange(n_pre) - n_pre) * dt
+        ph = np.exp(np.outer(t_pre, s_c))
+        vs[:n_pre] = np.real(ph @ vc)
+        xs[:n_pre] = np.real(ph @ xc)
+    force_in = force if not n_pre else np.vstack([np.zeros((2 * n_pre, 6)), force])
+    done = n_pre
     while True:  # in chunks: Ctrl-C is taken between two compiled calls
-        n1 = min(nsteps, done + _RK4_CHUNK)
+        n1 = min(ntot, done + _RK4_CHUNK)
         with (compiled_section() if extra_force is None else contextlib.nullcontext()):
-            done = integrate(kind, *mats, *ss, *conv, force, xs, vs, acc, z, done, n1, dt, extra_force, bound)
-        if done < n1 or n1 == nsteps:  # diverged, or the end
+            done = integrate(kind, *mats, *ss, *conv, force_in, xs, vs, acc, z, done, n1, dt, extra_force,
+                             bound)
+        if done < n1 or n1 == ntot:  # diverged, or the end
             break
-    if done < nsteps:
+    if done < ntot:
         bad = [d for d in range(6) if not abs(xs[done, d]) <= bound[d]] or list(range(6))
         what = ", ".join(f"{DOF_NAMES[d]} {xs[done, d]:.3g} {'rad' if d >= 3 else 'm'} (bound {bound[d]:.3g})"
                          for d in bad)
-        raise SimulationDiverged(f"the simulation diverged at t = {done * dt:.4g} s ({radiation} radiation "
-                                 f"memory): {what}; stopped, nothing written. Check the model's passivity "
-                                 "and stability, or reduce dt")
+        raise SimulationDiverged(f"the simulation diverged at t = {(done - n_pre) * dt:.4g} s ({radiation} "
+                                 f"radiation memory): {what}; stopped, nothing written. Check the model's "
+                                 "passivity and stability, or reduce dt")
+    xs, vs, acc = xs[n_pre:], vs[n_pre:], acc[n_pre:]
     keep = slice(None, None, max(1, int(output_every)))
     time = np.arange(nsteps + 1)[keep] * dt
     units = "m (Surge, Sway, Heave), rad (Roll, Pitch, Yaw)"
