@@ -280,8 +280,9 @@ def test_forward_speed_without_radiation_file_is_warned(tmp_path, capsys):
     res = rao_file(tmp_path, Path.cwd(), HULL, [*RAO_ARGS, "--speeds", "1.5", "--section-frequencies", "8"])
     out = tmp_path / "ts.nc"
     capsys.readouterr()
-    assert cli.main(["simulate", str(res), "--period", "1.5", "--method", "convolution",
-                     "--speed-form", "kernel", *SHORT, "-o", str(out)]) == 0
+    # (a small wave: near the pitch resonance the steady response to 1 m is beyond 90 deg)
+    assert cli.main(["simulate", str(res), "--period", "1.5", "--amplitude", "0.01", "--method",
+                     "convolution", "--speed-form", "kernel", *SHORT, "-o", str(out)]) == 0
     err = capsys.readouterr().err
     assert "warning: forward speed 1.5 m/s without --radiation-file" in err and "--radiation-output" in err
     assert out.exists()

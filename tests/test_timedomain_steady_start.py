@@ -100,13 +100,12 @@ def _trend(t, y, omega):
 def test_no_drift_of_the_modes_without_restoring_at_zero_speed(radiation):
     # surge and sway (and yaw) of the zero-speed model have no restoring and B(w) -> 0 at w -> 0, so a
     # mean velocity left by the start never decays. Bound on the drift velocity, as a fraction of the
-    # velocity amplitude |w X|: the steady start departs from the integrator's own steady state by its
-    # discretisation error, RK4 ~ (w dt)^4 / 120 ~ 1e-8 with the state space (bound 1e-6), and the
-    # second-order quadrature of the memory over the RK stages with the convolution, ~ (w dt)^2 / 12 ~
-    # 1e-4 of the memory force, itself below the inertia force (bound 1e-4); a short ramp (two periods)
-    # leaves a drift more than 10 x above either.
+    # velocity amplitude |w X|: the steady start departs from the integrator's own periodic state by the
+    # RK4 error, ~ (w dt)^4 / 120 ~ 1e-8 here (the convolution's transform is that of the integrator's
+    # own quadrature over the RK stages), bound 1e-6; a short ramp (two periods) leaves a drift more than
+    # 10 x above it.
     omega, beta = 0.6, np.radians(135.0)
-    bound = 1e-6 if radiation == "statespace" else 1e-4
+    bound = 1e-6
     model = _model(0.0)
     waves = seastate.regular_wave(0.5, omega, beta)
     kw = dict(radiation=radiation, viscous_damping=_roll_damping())

@@ -2,7 +2,7 @@
 prediction, drift of the unrestrained modes, and long runs at every speed and heading.
 
 Run: ``python -m validation.timedomain_irregular [--quick] [--long-hours H] [--hulls a,b] [--std-hulls a,b]
-[--froude 0,0.2,0.3]`` (prints tables).
+[--froude 0,0.2,0.3] [--start steady|ramp] [--ss-tol TOL]`` (prints tables).
 
 1. **Standard deviations.** Series 60 CB 0.60, JONSWAP Hs 3 m, Tp 9 s, gamma 3.3 (the README's sea),
    200 components, 1 h, dt 0.05 s, both memory forms, long-crested at 180, 135 and 90 deg and
@@ -17,9 +17,11 @@ Run: ``python -m validation.timedomain_irregular [--quick] [--long-hours H] [--h
    the order of 5-10 % for a narrow-banded roll over 1 h) nor by the beating of components that share
    an encounter frequency (short-crested seas at speed); next to it the ratios to the sum of the
    component variances ``sum_k a_k^2 |X|^2 / 2`` and to the continuous-spectrum prediction
-   ``sqrt(int |RAO|^2 S dw)``. The statistics start after the ramp plus the
-   least-damped mode's decay time (``timedomain_raos.settle_time``). Criterion: 3 % for the restored
-   modes (heave, roll, pitch).
+   ``sqrt(int |RAO|^2 S dw)``. The runs start on the steady state of the components
+   (``simulate(start="steady")``, the default; ``--start ramp``: from rest with the ramp), so the
+   statistics cover the whole run; after a ramp they start after the ramp plus the least-damped
+   mode's decay time (``timedomain_raos.settle_time``; :func:`statistics_start`). ``--ss-tol``: the
+   state-space fit tolerance. Criterion: 3 % for the restored modes (heave, roll, pitch).
 2. **Drift.** The linear model has no second-order force, so the mean velocity of surge, sway and yaw
    over the statistics window must be small against their oscillation: printed as the displacement of
    the least-squares linear trend over the window, over the mode's std (the mean wave drift force of
@@ -205,7 +207,7 @@ def _std_table_hull(name, duration, methods, froude):
                 drift = []
                 for d in (0, 1, 5):  # least-squares trend over the window: displacement / std
                     slope = np.polyfit(t[late] - t[late][0], x[:, d], 1)[0]
-                    drift.append(f"{abs(slope) * span / max(std[d], 1e-300):.2f}")
+                    drift.append(f"{abs(slope) * span / max(std[d], 1e-300):.3f}")
                 hk = f", hk {kw['heading_keeping']}" if kw.get("heading_keeping") else ""
                 sea = f"{heading:g}" + (f" s={spreading:g}" if spreading else "")
                 print(f"| {fn:g} | {sea} | {method}{hk} | " + " | ".join(cells) + f" | {'/'.join(drift)} | "

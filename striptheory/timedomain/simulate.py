@@ -22,8 +22,22 @@ Integration
     plain arrays plus a flag. The state-space memory states are integrated with the body states.
     The convolution uses K sampled at dt/2 and the trapezoidal rule over the velocity history, with
     the stage velocity at the current end, so every RK stage sees a consistent memory.
-    The excitation is switched on by a smooth ramp over ``ramp_time`` (:func:`ramp_factor`; default
-    :func:`default_ramp_time`: five of the longest wave-encounter or natural periods, >= 20 s).
+
+Start
+    ``start="steady"`` (the default of a linear run): the run starts on the steady state of the waves.
+    The system is linear in the wave components, so the steady response to each is one complex solve
+    of the model's own system at its encounter frequency (:func:`steady_initial_state`: the same
+    matrices the integrator and the eigenvalue check use, the convolution's transform being that of its
+    own quadrature); the initial state is the sum of their real parts at t = 0 (positions, velocities,
+    radiation states, heading/speed keeping controller and filter states), and the convolution reads the
+    steady velocity history before t = 0. The response is then steady from t = 0: no ramp, no start-up
+    transient, no drift velocity in the modes without restoring. A component at or near an eigenvalue
+    of the system (``w_e = 0`` with a mode without restoring or a controller's integrator) has no steady
+    state: its excitation alone is ramped (a warning). ``start="ramp"`` (the default with
+    ``extra_force`` or quadratic roll damping, which make the model nonlinear, or when ``ramp_time`` is
+    given): from rest, the excitation switched on by a smooth ramp over ``ramp_time``
+    (:func:`ramp_factor`; default :func:`default_ramp_time`: five of the longest wave-encounter or
+    natural periods, >= 20 s).
 
 Extension point
     ``extra_force(t, x, xd) -> (6,)`` adds any force [N, N m] (e.g. a mooring, nonlinear
@@ -487,16 +501,31 @@ STEADY_CONDITION_LIMIT = 1e12
 STEADY_ZERO_FREQUENCY = 1e-9
 
 
-def _kernel_transform(kh, dt, s) -> np.ndarray:
-    """The convolution of the integrator (:func:`_history`, :func:`_local`) applied to ``V exp(s t)``,
-    per unit ``V exp(s t)``: ``dt (K_0 / 2 + sum_j K(j dt) exp(-s j dt))``, ``kh`` the samples of K at
-    ``dt / 2``, j up to the kernel's end; (n_s, 6, 6)."""
-    k = np.asarray(kh, dtype=float)[::2]
-    w = np.full(k.shape[0], dt)
+def _stage_kernel_transform(kh, dt, s, c2) -> np.ndarray:
+    """The convolution of RK4 stage ``c2`` (at ``t_n + c2 dt / 2``: :func:`_history` over the stored
+    steps, :func:`_local` over the partial step) applied to ``V exp(s t)``, per unit ``V exp(s t)``:
+    ``dt (K(c) / 2 + sum_j K(j dt + c) exp(-s (j dt + c))) + c (K(0) + K(c) exp(-s c)) / 2``,
+    ``c = c2 dt / 2``, ``kh`` the samples of K at ``dt / 2``; (n_s, 6, 6)."""
+    k = np.asarray(kh, dtype=float)
+    idx = np.arange(c2, k.shape[0], 2)
+    w = np.full(len(idx), dt)
     w[0] = 0.5 * dt
-    lag = np.arange(k.shape[0]) * dt
-    flat = (k * w[:, None, None]).reshape(k.shape[0], -1)
-    return (np.exp(-np.outer(s, lag)) @ flat).reshape(len(s), 6, 6)
+    flat = (k[idx] * w[:, None, None]).reshape(len(idx), -1)
+    out = np.exp(-np.outer(s, idx * 0.5 * dt)) @ flat
+    if c2:
+        c = 0.5 * c2 * dt
+        out += 0.5 * c * (k[0].reshape(1, -1) + np.exp(-s * c)[:, None] * k[c2].reshape(1, -1))
+    return out.reshape(len(s), 6, 6)
+
+
+def _kernel_transform(kh, dt, s) -> np.ndarray:
+    """The convolution memory the RK4 step applies to ``V exp(s t)``: its stages' transforms
+    (:func:`_stage_kernel_transform`) with the RK4 weights 1/6, 4/6 (the two half-step stages), 1/6.
+    With it the steady start is the integrator's own periodic state (a drift velocity below 1e-9 of the
+    velocity amplitude; the transform of the first stage alone leaves ~3e-6)."""
+    s = np.asarray(s, dtype=complex)
+    return (_stage_kernel_transform(kh, dt, s, 0) + 4 * _stage_kernel_transform(kh, dt, s, 1)
+            + _stage_kernel_transform(kh, dt, s, 2)) / 6
 
 
 def steady_initial_state(s, fz, mass, damping, stiffness, memory=None, kernel_transform=None,
@@ -673,10 +702,13 @@ def simulate(model: CumminsModel | xr.Dataset, waves: WaveComponents, duration: 
     extra_force : callable, optional
         ``f(t, x, xd) -> (6,)`` additional force [N, N m], evaluated at each RK stage.
     ramp_time : float, optional
-        Length of the start-up ramp of the excitation [s] (:func:`ramp_factor`). Default
+        Length of the start-up ramp of the excitation [s] (:func:`ramp_factor`) with ``start="ramp"``
+        (and, with ``start="steady"``, of the components that have no steady state). Default
         :func:`default_ramp_time`: five times the longest period among the waves' encounter periods
         and the natural periods of the restored modes (at least 20 s), so that the start leaves
-        almost no drift velocity in the unrestrained modes (surge, sway, yaw have no restoring to remove it).
+        little drift velocity in the unrestrained modes (surge, sway, yaw have no restoring to remove
+        it; at zero speed a residue of 2-3e-4 m/s stays, docs/timedomain.md). The output's attribute
+        ``ramp_time`` is 0 after a steady start with no ramped component.
     kernel_duration : float
         Length of K(t) in the convolution [s].
     statespace : RadiationStateSpace, optional
@@ -727,6 +759,16 @@ def simulate(model: CumminsModel | xr.Dataset, waves: WaveComponents, duration: 
         volume) and a filtered speed governor (PD on the low-passed surge position) of period
         ``SPEED_KEEPING_PERIOD`` (300 s; a float: that period [s]). ``"off"`` or None: neither. Nothing
         at U = 0.
+
+    start : {None, "steady", "ramp"}
+        ``"steady"``: start on the steady state of the wave components (module docstring, Start), no ramp;
+        components whose steady state cannot be formed (``w_e = 0`` with a mode without restoring or a
+        controller's integrator, or a component at an eigenvalue of the system on the imaginary axis)
+        are dropped from the initial state and their excitation ramped over ``ramp_time``, with a
+        warning (attribute ``steady_start_components_ramped``). Needs a linear model: InputError with
+        ``extra_force`` or ``roll_quadratic_damping``. ``"ramp"``: from rest with the excitation ramped.
+        None (default): "steady", or "ramp" when ``ramp_time``, ``extra_force`` or
+        ``roll_quadratic_damping`` is given. The attribute ``start`` records the start used.
 
     Before integrating, the whole linear system (mass, A_inf, restoring, linear damping, the
     passivity-enforced radiation state space) is checked by its eigenvalues
@@ -998,6 +1040,13 @@ def simulate(model: CumminsModel | xr.Dataset, waves: WaveComponents, duration: 
     else:
         eta, force, _ = _wave_series(model, waves, t_half, float(ramp_time))
         attrs.update(start="ramp")
+    if start == "steady" and not np.all(np.abs(x0) <= bound):  # the linear response itself is unphysical
+        bad = [d for d in range(6) if not abs(x0[d]) <= bound[d]]
+        what = ", ".join(f"{DOF_NAMES[d]} {x0[d]:.3g} {'rad' if d >= 3 else 'm'} (bound {bound[d]:.3g})"
+                         for d in bad)
+        raise SimulationDiverged(f"the steady linear response to these waves is beyond the motion bound at "
+                                 f"t = 0: {what}; nothing integrated, nothing written. Reduce the wave "
+                                 "amplitude (a linear model is meaningless there)")
     ntot = n_pre + nsteps
     xs, vs, acc = np.zeros((ntot + 1, 6)), np.zeros((ntot + 1, 6)), np.zeros((ntot + 1, 6))
     xs[n_pre], vs[n_pre] = x0, v0
