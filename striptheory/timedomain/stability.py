@@ -180,17 +180,28 @@ def convolution_unstable_count(inertia, added_mass_inf, stiffness, damping, kern
     top = omega_max or max(50.0, 50.0 * wn)
     sigma0 = STABILITY_TOLERANCE * top
     if memory is not None:
-        a_r, b_r, c_r = memory
+        a_r, b_r, c_r = (np.asarray(m, dtype=float) for m in memory)
         lam_r, v = np.linalg.eig(a_r)
-        vb = np.linalg.solve(v, b_r)
-        cv = c_r @ v
+        # a defective (or nearly) A_r, e.g. controller sections sharing a pole: no eigenvector basis,
+        # G(s) by direct solves instead
+        modal = bool(np.linalg.cond(v) < 1e10)
+        if modal:
+            vb = np.linalg.solve(v, b_r)
+            cv = c_r @ v
 
     def phase(w):
         s = sigma0 + 1j * w
         z = (s[:, None, None] ** 2 * mt[None] + s[:, None, None] * (b[None] + _kernel_laplace_s(kernel, h, s))
              + c[None])
         if memory is not None:
-            g = np.einsum("ik,wk,kj->wij", cv, 1.0 / (s[:, None] - lam_r[None]), vb)
+            if modal:
+                g = np.einsum("ik,wk,kj->wij", cv, 1.0 / (s[:, None] - lam_r[None]), vb)
+            else:
+                eye = np.eye(a_r.shape[0])
+                g = np.concatenate([c_r[None] @ np.linalg.solve(s[i:i + 256, None, None] * eye - a_r,
+                                                                np.broadcast_to(b_r, (len(s[i:i + 256]),)
+                                                                                + b_r.shape))
+                                    for i in range(0, len(s), 256)])
             z = z + s[:, None, None] * g
         return np.angle(np.linalg.slogdet(z)[0])
 
