@@ -25,7 +25,10 @@ Run: ``python -m validation.timedomain_irregular [--quick] [--long-hours H] [--h
 2. **Drift.** The linear model has no second-order force, so the mean velocity of surge, sway and yaw
    over the statistics window must be small against their oscillation: printed as the displacement of
    the least-squares linear trend over the window, over the mode's std (the mean wave drift force of
-   second order is not in the linear model, so "beyond the second-order mean forces" means: ~0).
+   second order is not in the linear model, so "beyond the second-order mean forces" means: ~0); in
+   brackets the same trend of the steady response of the realised components (``steady_series``; at
+   speed that of the bare hull, without speed and heading keeping): the trend a stationary record of
+   that length has by itself.
 3. **Long runs.** 3 h (``--long-hours``) at Fn 0, 0.2, 0.3, headings 180, 135, 90, 45, 0, Series 60 and
    S-175, state space (and the convolution for the Series 60 at 135 deg), the kernel speed form
    and STF (the default) with heading keeping (120, 60 or 30 s), with the dataset's linearised viscous
@@ -119,6 +122,17 @@ STD_SEAS_ZERO_SPEED = ((180.0, None), (135.0, None), (90.0, None), (135.0, 10.0)
 STD_SEAS_SPEED = ((180.0, None), (135.0, None), (135.0, 10.0))
 
 
+def steady_series(model, waves, rao, t) -> np.ndarray:
+    """The steady linear response ``Re sum_k zeta_k X_k exp(-i w_e,k t)`` (len(t), 6) at the times ``t``
+    (``rao`` (n, 6) the frequency-domain responses per unit amplitude of the components)."""
+    we = np.asarray(model.encounter_frequency(waves.omega, waves.direction), dtype=float)
+    zx = waves.complex_amplitude[:, None] * np.asarray(rao)
+    x = np.zeros((len(t), 6))
+    for k in range(len(we)):
+        x += np.real(np.exp(-1j * we[k] * t)[:, None] * zx[k][None, :])
+    return x
+
+
 def steady_std(model, waves, rao, t) -> np.ndarray:
     """Std (6,) over the times ``t`` of the steady linear response ``Re sum_k zeta_k X_k exp(-i w_e,k t)``
     (``rao`` (n, 6) the frequency-domain responses per unit amplitude of the components): the exact
@@ -127,12 +141,7 @@ def steady_std(model, waves, rao, t) -> np.ndarray:
     ~2 pi / window; at speed in short-crested seas, components of different frequencies and directions
     share an encounter frequency (Series 60, Fn 0.2, 135 deg, s = 10: 15 pairs closer than 2 pi /
     3370 s) and the sum is off by up to 4 % (heave)."""
-    we = np.asarray(model.encounter_frequency(waves.omega, waves.direction), dtype=float)
-    zx = waves.complex_amplitude[:, None] * np.asarray(rao)
-    x = np.zeros((len(t), 6))
-    for k in range(len(we)):
-        x += np.real(np.exp(-1j * we[k] * t)[:, None] * zx[k][None, :])
-    return x.std(axis=0)
+    return steady_series(model, waves, rao, t).std(axis=0)
 
 
 def statistics_start(out, model, b_visc, duration) -> float:
@@ -159,7 +168,7 @@ def _std_table_hull(name, duration, methods, froude):
           "200 components")
     print("| Fn | sea | method | " + " | ".join(f"{d} td/steady (td/sum, td/spectral)"
                                                for d in ("Heave", "Roll", "Pitch"))
-          + " | drift Su/Sw/Ya (trend over the window / std) | window |")
+          + " | drift Su/Sw/Ya (trend over the window / std; the steady response's) | window |")
     print("|---|---|---|---|---|---|---|---|")
     worst = 0.0
     for fn in froude:
@@ -194,7 +203,8 @@ def _std_table_hull(name, duration, methods, froude):
                 late = t >= start
                 x = out.motion.values[late]
                 std = x.std(axis=0)
-                steady = steady_std(model, waves, np.array(rao_k), t[late])
+                ref = steady_series(model, waves, np.array(rao_k), t[late])
+                steady = ref.std(axis=0)
                 cells = []
                 for d in (2, 3, 4):
                     if d == 3 and spreading is None and heading in (0.0, 180.0):
@@ -208,9 +218,15 @@ def _std_table_hull(name, duration, methods, froude):
                 for d in (0, 1, 5):  # least-squares trend over the window: displacement / std
                     slope = np.polyfit(t[late] - t[late][0], x[:, d], 1)[0]
                     drift.append(f"{abs(slope) * span / max(std[d], 1e-300):.3f}")
+                drift_ref = []  # the same trend of the steady response of the components (at speed: of the
+                # bare hull, without the speed and heading keeping)
+                for d in (0, 1, 5):
+                    slope = np.polyfit(t[late] - t[late][0], ref[:, d], 1)[0]
+                    drift_ref.append(f"{abs(slope) * span / max(steady[d], 1e-300):.3f}")
                 hk = f", hk {kw['heading_keeping']}" if kw.get("heading_keeping") else ""
                 sea = f"{heading:g}" + (f" s={spreading:g}" if spreading else "")
-                print(f"| {fn:g} | {sea} | {method}{hk} | " + " | ".join(cells) + f" | {'/'.join(drift)} | "
+                trends = f"{'/'.join(drift)} ({'/'.join(drift_ref)})"
+                print(f"| {fn:g} | {sea} | {method}{hk} | " + " | ".join(cells) + f" | {trends} | "
                       f"{start:.0f}-{duration:.0f} s, cpu {time.process_time() - t0:.0f} s |", flush=True)
     return worst
 
