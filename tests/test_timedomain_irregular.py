@@ -4,7 +4,10 @@ Series 60, Fn 0, JONSWAP Hs 3 m Tp 9 s (the README's sea), bow seas 135 deg, 1 h
 Reference: the variance of the realised components, ``sum a_k^2 |X(w_k)|^2 / 2``, with X the
 frequency-domain solution of the dataset's own coefficients (a 6 x 6 solve per component, independent
 of the time-domain code); the issue's criterion 3 % for the restored modes. Drift: the linear model has
-no mean force, so the trend of surge, sway and yaw over the window must stay within a few stds.
+no mean force, so the trend of surge, sway and yaw over the window must be that of the steady response
+of the same components (written from the same frequency-domain solutions; a stationary record has a
+small trend of its own): the run starts on its steady state (simulate's default start). The ramp start
+left 1.4 std in surge and 1.0 in sway (docs/timedomain.md).
 """
 
 import warnings
@@ -23,8 +26,10 @@ def test_bow_sea_std_within_3_percent_of_the_realised_spectrum_and_no_runaway_dr
     b_visc = np.zeros((6, 6))
     b_visc[3, 3] = irr._dataset_roll_damping(ds, 1.3, beta, 0.0)
     var = np.zeros(6)
+    rao = []
     for wk, ak in zip(waves.omega, waves.amplitude, strict=True):
-        var += 0.5 * ak**2 * np.abs(irr.frequency_domain_response(model, float(wk), beta, b_visc)) ** 2
+        rao.append(irr.frequency_domain_response(model, float(wk), beta, b_visc))
+        var += 0.5 * ak**2 * np.abs(rao[-1]) ** 2
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         out = sim.simulate(model, waves, 3600.0, 0.05, viscous_damping=b_visc)
@@ -34,10 +39,13 @@ def test_bow_sea_std_within_3_percent_of_the_realised_spectrum_and_no_runaway_dr
     std = x.std(axis=0)
     for d in (2, 3, 4):
         assert abs(std[d] / np.sqrt(var[d]) - 1) < 0.03, (d, std[d] / np.sqrt(var[d]))
+    assert out.attrs["start"] == "steady"
+    ref = irr.steady_series(model, waves, np.array(rao), t[late])
     span = t[late][-1] - t[late][0]
     for d in (0, 1, 5):
         slope = np.polyfit(t[late] - t[late][0], x[:, d], 1)[0]
-        assert abs(slope) * span < 3 * std[d], (d, slope)
+        slope_ref = np.polyfit(t[late] - t[late][0], ref[:, d], 1)[0]
+        assert abs(slope - slope_ref) * span < 0.02 * std[d], (d, slope, slope_ref)
 
 
 def test_steady_std_includes_the_beating_of_components_that_share_an_encounter_frequency():
