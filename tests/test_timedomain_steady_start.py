@@ -190,3 +190,39 @@ def test_cli_start_flag(tmp_path):
     assert main(["simulate", str(res), "--start", "steady", "--roll-quadratic", "1e9",
                  "-o", str(tmp_path / "x.nc")]) == 2
     assert not (tmp_path / "x.nc").exists()
+
+
+@pytest.mark.slow
+def test_series60_at_speed_with_the_filtered_autopilot_starts_steady():
+    # Fn 0.2, bow seas, STF form: the filtered autopilot (exact notch at the encounter frequency) and the
+    # speed governor add controller and filter states, started on their steady state too. References:
+    # the dataset's RAO (frequency domain, bare hull: heave, roll, pitch within 2 % / 3 deg, the issue's
+    # criterion) and the same run's harmonic fit after 60 s (a transient would differ: 1e-4)
+    from striptheory import api
+    from striptheory.hull import load_hull
+
+    hull = load_hull("hulls/series60_cb060")
+    u = 0.2 * np.sqrt(9.81 * hull.lpp)
+    beta = np.radians(135.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        ds = api.compute_rao(hull, wave_direction=np.array([beta]), forward_speed=u)
+        rad = api.radiation_dataset(hull, omega=ds["omega"].values, forward_speed=u)
+        model = sim.CumminsModel.from_dataset(ds, radiation=rad)
+        i_omega = 7
+        w = float(ds["omega"][i_omega])
+        bv = np.zeros((6, 6))
+        bv[3, 3] = float(ds["roll_damping_viscous"].isel(forward_speed=0, wave_direction=0, omega=i_omega))
+        out = sim.simulate(model, seastate.regular_wave(0.05, w, beta), 120.0, DT, viscous_damping=bv,
+                           speed_form="stf", heading_keeping="filtered")
+    assert out.attrs["start"] == "steady" and str(out.attrs["heading_keeping"]).startswith("filtered")
+    we = float(model.encounter_frequency(w, beta))
+    t = out.time.values
+    first = sim.harmonic_amplitude(t[t <= 3 * 2 * np.pi / we], out.motion.values[t <= 3 * 2 * np.pi / we], we)
+    late = sim.harmonic_amplitude(t, out.motion.values, we, t_start=60.0)
+    rao = ds["RAO"].isel(forward_speed=0, wave_direction=0, omega=i_omega).values
+    for k in range(6):
+        assert abs(first[k] / late[k] - 1) < 1e-4, (k, first[k], late[k])
+    for k in (2, 3, 4):
+        ratio = first[k] / (0.05 * rao[k])
+        assert abs(abs(ratio) - 1) < 0.02 and abs(np.angle(ratio)) < np.radians(3), (k, ratio)
