@@ -2,7 +2,7 @@
 prediction, drift of the unrestrained modes, and long runs at every speed and heading.
 
 Run: ``python -m validation.timedomain_irregular [--quick] [--long-hours H] [--hulls a,b] [--std-hulls a,b]
-[--froude 0,0.2,0.3]`` (prints tables).
+[--froude 0,0.2,0.3] [--start steady|ramp] [--ss-tol TOL]`` (prints tables).
 
 1. **Standard deviations.** Series 60 CB 0.60, JONSWAP Hs 3 m, Tp 9 s, gamma 3.3 (the README's sea),
    200 components, 1 h, dt 0.05 s, both memory forms, long-crested at 180, 135 and 90 deg and
@@ -17,13 +17,18 @@ Run: ``python -m validation.timedomain_irregular [--quick] [--long-hours H] [--h
    the order of 5-10 % for a narrow-banded roll over 1 h) nor by the beating of components that share
    an encounter frequency (short-crested seas at speed); next to it the ratios to the sum of the
    component variances ``sum_k a_k^2 |X|^2 / 2`` and to the continuous-spectrum prediction
-   ``sqrt(int |RAO|^2 S dw)``. The statistics start after the ramp plus the
-   least-damped mode's decay time (``timedomain_raos.settle_time``). Criterion: 3 % for the restored
-   modes (heave, roll, pitch).
+   ``sqrt(int |RAO|^2 S dw)``. The runs start on the steady state of the components
+   (``simulate(start="steady")``, the default; ``--start ramp``: from rest with the ramp), so the
+   statistics cover the whole run; after a ramp they start after the ramp plus the least-damped
+   mode's decay time (``timedomain_raos.settle_time``; :func:`statistics_start`). ``--ss-tol``: the
+   state-space fit tolerance. Criterion: 3 % for the restored modes (heave, roll, pitch).
 2. **Drift.** The linear model has no second-order force, so the mean velocity of surge, sway and yaw
    over the statistics window must be small against their oscillation: printed as the displacement of
    the least-squares linear trend over the window, over the mode's std (the mean wave drift force of
-   second order is not in the linear model, so "beyond the second-order mean forces" means: ~0).
+   second order is not in the linear model, so "beyond the second-order mean forces" means: ~0); in
+   brackets the same trend of the steady response of the realised components (``steady_series``; at
+   speed that of the bare hull, without speed and heading keeping): the trend a stationary record of
+   that length has by itself.
 3. **Long runs.** 3 h (``--long-hours``) at Fn 0, 0.2, 0.3, headings 180, 135, 90, 45, 0, Series 60 and
    S-175, state space (and the convolution for the Series 60 at 135 deg), the kernel speed form
    and STF (the default) with heading keeping (120, 60 or 30 s), with the dataset's linearised viscous
@@ -82,10 +87,18 @@ def _roll_damping(ds, heading, u):
     return b_visc
 
 
+#: the start of the runs (simulate's ``start``: "steady", the default, or "ramp") and the state-space
+#: fit tolerance (None: simulate's default); set by main()'s --start and --ss-tol
+RUN_OPTIONS = {"start": "steady", "ss_tol": None}
+
+
 def _run(model, waves, duration, method, b_visc, u):
     """One run; at speed the STF form with heading_keeping="auto" (the filtered autopilot designed for
     these waves, else the slowest accepted unfiltered period) and the default speed keeping."""
     kw = {"speed_form": "stf", "heading_keeping": "auto"} if u > 0 else {}
+    kw["start"] = RUN_OPTIONS["start"]
+    if RUN_OPTIONS["ss_tol"] is not None:
+        kw["ss_tol"] = RUN_OPTIONS["ss_tol"]
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         out = sim.simulate(model, waves, duration, 0.05, radiation=method, viscous_damping=b_visc, **kw)
@@ -109,6 +122,17 @@ STD_SEAS_ZERO_SPEED = ((180.0, None), (135.0, None), (90.0, None), (135.0, 10.0)
 STD_SEAS_SPEED = ((180.0, None), (135.0, None), (135.0, 10.0))
 
 
+def steady_series(model, waves, rao, t) -> np.ndarray:
+    """The steady linear response ``Re sum_k zeta_k X_k exp(-i w_e,k t)`` (len(t), 6) at the times ``t``
+    (``rao`` (n, 6) the frequency-domain responses per unit amplitude of the components)."""
+    we = np.asarray(model.encounter_frequency(waves.omega, waves.direction), dtype=float)
+    zx = waves.complex_amplitude[:, None] * np.asarray(rao)
+    x = np.zeros((len(t), 6))
+    for k in range(len(we)):
+        x += np.real(np.exp(-1j * we[k] * t)[:, None] * zx[k][None, :])
+    return x
+
+
 def steady_std(model, waves, rao, t) -> np.ndarray:
     """Std (6,) over the times ``t`` of the steady linear response ``Re sum_k zeta_k X_k exp(-i w_e,k t)``
     (``rao`` (n, 6) the frequency-domain responses per unit amplitude of the components): the exact
@@ -117,12 +141,16 @@ def steady_std(model, waves, rao, t) -> np.ndarray:
     ~2 pi / window; at speed in short-crested seas, components of different frequencies and directions
     share an encounter frequency (Series 60, Fn 0.2, 135 deg, s = 10: 15 pairs closer than 2 pi /
     3370 s) and the sum is off by up to 4 % (heave)."""
-    we = np.asarray(model.encounter_frequency(waves.omega, waves.direction), dtype=float)
-    zx = waves.complex_amplitude[:, None] * np.asarray(rao)
-    x = np.zeros((len(t), 6))
-    for k in range(len(we)):
-        x += np.real(np.exp(-1j * we[k] * t)[:, None] * zx[k][None, :])
-    return x.std(axis=0)
+    return steady_series(model, waves, rao, t).std(axis=0)
+
+
+def statistics_start(out, model, b_visc, duration) -> float:
+    """Start [s] of the statistics window of a run: 0 after a steady start (the response is steady from
+    t = 0; no component ramped), else the ramp plus the least-damped mode's decay time (at most half
+    the run)."""
+    if out.attrs.get("start") == "steady" and not out.attrs.get("steady_start_components_ramped", 0):
+        return 0.0
+    return float(out.attrs["ramp_time"]) + min(settle_time(model, b_visc), 0.5 * duration)
 
 
 def std_table(duration=3600.0, methods=("statespace", "convolution"), froude=(0.0, 0.2, 0.3),
@@ -140,7 +168,7 @@ def _std_table_hull(name, duration, methods, froude):
           "200 components")
     print("| Fn | sea | method | " + " | ".join(f"{d} td/steady (td/sum, td/spectral)"
                                                for d in ("Heave", "Roll", "Pitch"))
-          + " | drift Su/Sw/Ya (trend over the window / std) | window |")
+          + " | drift Su/Sw/Ya (trend over the window / std; the steady response's) | window |")
     print("|---|---|---|---|---|---|---|---|")
     worst = 0.0
     for fn in froude:
@@ -170,12 +198,13 @@ def _std_table_hull(name, duration, methods, froude):
                 except InputError as exc:
                     print(f"| {fn:g} | {heading:g} s={spreading} | {method} | refused: {str(exc)[:120]} |")
                     continue
-                start = float(out.attrs["ramp_time"]) + min(settle_time(model, b_visc), 0.5 * duration)
+                start = statistics_start(out, model, b_visc, duration)
                 t = out.time.values
                 late = t >= start
                 x = out.motion.values[late]
                 std = x.std(axis=0)
-                steady = steady_std(model, waves, np.array(rao_k), t[late])
+                ref = steady_series(model, waves, np.array(rao_k), t[late])
+                steady = ref.std(axis=0)
                 cells = []
                 for d in (2, 3, 4):
                     if d == 3 and spreading is None and heading in (0.0, 180.0):
@@ -188,10 +217,16 @@ def _std_table_hull(name, duration, methods, froude):
                 drift = []
                 for d in (0, 1, 5):  # least-squares trend over the window: displacement / std
                     slope = np.polyfit(t[late] - t[late][0], x[:, d], 1)[0]
-                    drift.append(f"{abs(slope) * span / max(std[d], 1e-300):.2f}")
+                    drift.append(f"{abs(slope) * span / max(std[d], 1e-300):.3f}")
+                drift_ref = []  # the same trend of the steady response of the components (at speed: of the
+                # bare hull, without the speed and heading keeping)
+                for d in (0, 1, 5):
+                    slope = np.polyfit(t[late] - t[late][0], ref[:, d], 1)[0]
+                    drift_ref.append(f"{abs(slope) * span / max(steady[d], 1e-300):.3f}")
                 hk = f", hk {kw['heading_keeping']}" if kw.get("heading_keeping") else ""
                 sea = f"{heading:g}" + (f" s={spreading:g}" if spreading else "")
-                print(f"| {fn:g} | {sea} | {method}{hk} | " + " | ".join(cells) + f" | {'/'.join(drift)} | "
+                trends = f"{'/'.join(drift)} ({'/'.join(drift_ref)})"
+                print(f"| {fn:g} | {sea} | {method}{hk} | " + " | ".join(cells) + f" | {trends} | "
                       f"{start:.0f}-{duration:.0f} s, cpu {time.process_time() - t0:.0f} s |", flush=True)
     return worst
 
@@ -220,8 +255,9 @@ def long_table(hours=3.0, hulls=("series60_cb060", "s175")):
                         else:
                             with warnings.catch_warnings():
                                 warnings.simplefilter("ignore")
+                                extra = {k: v for k, v in RUN_OPTIONS.items() if v is not None}
                                 out = sim.simulate(model, waves, duration, 0.05, radiation=method,
-                                                   viscous_damping=b_visc, speed_form="kernel")
+                                                   viscous_damping=b_visc, speed_form="kernel", **extra)
                     except InputError as exc:
                         print(f"| {name} | {fn:g} | {heading:g} | {method} {form} | "
                               f"refused: {str(exc)[:100]} | | |", flush=True)
@@ -248,7 +284,12 @@ def main(argv=None):
     ap.add_argument("--std-hulls", default="series60_cb060", help="hulls of the standard-deviation table")
     ap.add_argument("--froude", default="0,0.2,0.3", help="Froude numbers of the standard-deviation table")
     ap.add_argument("--skip-std", action="store_true")
+    ap.add_argument("--start", choices=["steady", "ramp"], default="steady",
+                    help="start of the runs (simulate's start: the components' steady state, or the ramp)")
+    ap.add_argument("--ss-tol", type=float, help="state-space fit tolerance (default: simulate's)")
     args = ap.parse_args(argv)
+    RUN_OPTIONS.update(start=args.start, ss_tol=args.ss_tol)
+    print(f"start {args.start}, ss_tol {args.ss_tol if args.ss_tol is not None else 'default'}")
     if not args.skip_std:
         if args.quick:
             std_table(600.0, ("statespace",), (0.0,))
