@@ -51,7 +51,7 @@ from striptheory.hull import load_hull
 from striptheory.timedomain import simulate as sim
 
 from .cases._shared import hull_path
-from .cases.timedomain_raos import frequency_domain_response, settle_time
+from .cases.timedomain_raos import frequency_domain_response, radiation_grid, settle_time
 
 G = 9.81
 DOFS = ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")
@@ -63,7 +63,10 @@ def _dataset(hull, fn, headings):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         ds = api.compute_rao(hull, wave_direction=np.radians(headings), forward_speed=[u])
-        rad = api.radiation_dataset(hull, omega=ds["omega"].values, forward_speed=u) if u > 0 else None
+        # radiation data at speed reaching below the waves' lowest encounter frequency, as the README
+        # advises for `rao --radiation-output` (the acceptance case's grid, docs/timedomain.md)
+        rad = (api.radiation_dataset(hull, omega=radiation_grid(ds["omega"].values), forward_speed=u)
+               if u > 0 else None)
     return ds, sim.CumminsModel.from_dataset(ds, radiation=rad), u
 
 
