@@ -662,7 +662,13 @@ def default_ramp_time(model: CumminsModel, waves: WaveComponents) -> float:
 
 
 #: relative mismatch below which radiation data at speed count as following the STF speed terms
-STF_MISMATCH_LIMIT = 1e-2
+#: (:func:`~striptheory.timedomain.forward_speed.zero_speed_coefficients`: this package's STF data
+#: without transom ~3e-4, with transom terms up to ~2e-2 at encounter frequencies near 0.13 rad/s (the
+#: S-175 at Fn 0.3 in following seas), Gerritsma-Beukelman speed terms ~1; the decomposition's
+#: zero-speed coefficients are the exact preimage of the data either way, the limit keeps it to data
+#: near a zero-speed radiation problem; 1e-2 until 24 Dec 2026, which sent that S-175 case to the
+#: single-kernel approximation: heave 22 %, pitch 50 % off instead of 0.5 % / 1.8 %)
+STF_MISMATCH_LIMIT = 5e-2
 
 
 def _follows_stf(model: CumminsModel) -> bool:

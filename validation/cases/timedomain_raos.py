@@ -26,11 +26,17 @@ keeping of 120, 60 or 30 s stabilised the Series 60 at Fn 0.2, +0.034 1/s, a swa
 filtered autopilot a grid extended to 0.5 x its lowest frequency passes there, but it does not fix the
 S-175 beam-sea yaw at the bottom of the grid: docs/timedomain.md, h12m).
 
-Duration per condition: the start-up ramp (``simulate.default_ramp_time``), then the decay time to
-0.2 % of the least damped restored mode (``ln 500 / (zeta omega_n)``, zeta and omega_n from the
-coefficients, heave, roll and pitch) or, at speed, of the slowest mode the heading keeping changed
-(the run's ``heading_keeping_settle_time``, from the closed loop's eigenvalues), whichever is longer,
-then ``FIT_WINDOW`` s that are fitted (at most ``MAX_DURATION``).
+Duration per condition (``START = "steady"``, the default of ``simulate``): the run starts on the
+model's own steady state (``start="steady"``: each component's steady response of the time-domain
+system, fitted memory, speed terms and controllers included), runs ``START_SKIP`` s and then the
+``FIT_WINDOW`` s that are fitted; the fitted amplitudes are those the integration keeps, so a model
+whose time integration drifts from its steady state (or a start that was not steady) shows in them.
+With ``START = "ramp"`` (the runs before 24 Dec 2026, 11:00): the start-up ramp
+(``simulate.default_ramp_time``), then the decay time to 0.2 % of the least damped restored mode
+(``ln 500 / (zeta omega_n)``, zeta and omega_n from the coefficients, heave, roll and pitch) or, at
+speed, of the slowest mode the heading keeping changed (the run's ``heading_keeping_settle_time``,
+from the closed loop's eigenvalues), whichever is longer, then ``FIT_WINDOW`` s that are fitted (at
+most ``MAX_DURATION``).
 
 Criteria (per mode and frequency): amplitude ``||X_td| - |X_fd|| / max(|X_fd|, SMALL x peak) <= 2 %``
 and phase ``|arg(X_td / X_fd)| <= 3 deg``, where ``peak`` is the mode's largest |RAO| over the five
@@ -68,6 +74,8 @@ MIN_SEPARATION = 0.02
 MIN_ENCOUNTER = 0.15
 FIT_WINDOW = 400.0
 MAX_DURATION = 3000.0
+START = "steady"  # "steady": simulate's steady start, START_SKIP + FIT_WINDOW s; "ramp": ramp + settling
+START_SKIP = 100.0
 HEADING_KEEPING = "auto"  # at speed: the filtered autopilot, else the slowest of 120, 60, 30 s
 #: at speed the radiation grid reaches below the waves' lowest (encounter) frequency: this many points
 #: down to ``RADIATION_LOW_FACTOR`` x the lowest, then the waves' frequencies (radiation_grid)
@@ -231,15 +239,20 @@ def _condition(sim, seastate, model, ds, sub, w, beta, u, method, roll_damping, 
     if u > 0:  # the same heading keeping in the run (auto tries the filtered autopilot first)
         kw["heading_keeping"] = (probe.attrs.get("heading_keeping_period") or "filtered"
                                  if probe.attrs.get("heading_keeping", "off") != "off" else "off")
-    ramp = sim.default_ramp_time(model, waves)
-    # the decay of the least damped restored mode, or of the slowest mode the heading keeping changed
-    settle = max(settle_time(model, b_visc), float(probe.attrs.get("heading_keeping_settle_time", 0.0)))
-    duration = min(ramp + settle + FIT_WINDOW, MAX_DURATION)
-    t_fit = duration - FIT_WINDOW if ramp + settle + FIT_WINDOW <= MAX_DURATION else duration - 300.0
+    if START == "steady":  # on the steady state from t = 0: nothing to wait for
+        ramp = settle = 0.0
+        duration, t_fit = START_SKIP + FIT_WINDOW, START_SKIP
+        kw["start"] = "steady"
+    else:
+        ramp = sim.default_ramp_time(model, waves)
+        # the decay of the least damped restored mode, or of the slowest mode the heading keeping changed
+        settle = max(settle_time(model, b_visc), float(probe.attrs.get("heading_keeping_settle_time", 0.0)))
+        duration = min(ramp + settle + FIT_WINDOW, MAX_DURATION)
+        t_fit = duration - FIT_WINDOW if ramp + settle + FIT_WINDOW <= MAX_DURATION else duration - 300.0
+        kw["ramp_time"] = ramp
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        out = sim.simulate(model, waves, duration, 0.05, radiation=method, viscous_damping=b_visc,
-                           ramp_time=ramp, **kw)
+        out = sim.simulate(model, waves, duration, 0.05, radiation=method, viscous_damping=b_visc, **kw)
     t = out.time.values
     q = harmonic_amplitudes(t, out.motion.values, we, t_fit)
     eta = harmonic_amplitudes(t, out.wave_elevation.values[:, None], we, t_fit)[:, 0]
@@ -269,7 +282,8 @@ def _condition(sim, seastate, model, ds, sub, w, beta, u, method, roll_damping, 
         scale = np.maximum(np.abs(r_k), SMALL * np.maximum(peak, 1e-300))
         dev = max(dev, float(np.max(np.abs(x_k - r_k) / scale)))
     note = (f"FD solve vs dataset RAO {100 * dev:.2g} %; {dropped} frequencies dropped; "
-            f"duration {duration:.0f} s (ramp {ramp:.0f}, settle {settle:.0f})"
+            + (f"duration {duration:.0f} s (steady start, fitted from {t_fit:.0f} s)" if START == "steady"
+               else f"duration {duration:.0f} s (ramp {ramp:.0f}, settle {settle:.0f})")
             + (f", heading keeping {probe.attrs['heading_keeping']}, speed form {out.attrs.get('speed_form')}"
                if u > 0 else ""))
     return rows, note
