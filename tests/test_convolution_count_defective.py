@@ -4,6 +4,7 @@ system assembled as one state matrix (a second method, written here)."""
 
 import numpy as np
 import pytest
+import timedomain_analytic as ana
 
 from striptheory.timedomain.stability import convolution_unstable_count
 
@@ -22,20 +23,6 @@ def _memory(gain, integral):
     return a, b, c
 
 
-def _unstable_by_eigenvalues(damping, memory):
-    a, b, c = memory
-    nz = a.shape[0]
-    big = np.zeros((12 + nz, 12 + nz))
-    minv = np.linalg.inv(M)
-    big[:6, 6:12] = np.eye(6)
-    big[6:12, :6] = -minv @ C
-    big[6:12, 6:12] = -minv @ damping
-    big[6:12, 12:] = -minv @ c
-    big[12:, 6:12] = b
-    big[12:, 12:] = a
-    return int(np.sum(np.linalg.eigvals(big).real > 1e-6))
-
-
 @pytest.mark.parametrize("heave_damping", [2.0e5, -2.0e5])
 def test_defective_memory_is_counted_like_the_state_matrix(heave_damping):
     damping = np.diag([1e4, 1e4, heave_damping, 1e6, 1e8, 1e8])
@@ -45,6 +32,6 @@ def test_defective_memory_is_counted_like_the_state_matrix(heave_damping):
         np.linalg.solve(np.linalg.eig(memory[0])[1], np.ones(3))
     kernel = np.zeros((4, 6, 6))
     roots, resid = convolution_unstable_count(M, np.zeros((6, 6)), C, damping, kernel, 0.025, memory)
-    expected = _unstable_by_eigenvalues(damping, memory)
+    expected = ana.unstable_eigenvalue_count(M, C, damping, memory, 1e-6)
     assert (expected == 0) == (heave_damping > 0)
     assert resid < 0.25 and roots == expected

@@ -28,17 +28,8 @@ def _exact_statespace():
 
 
 def _eigen_count(stiffness, damping, sigma0):
-    a_r, b_r, c_r = _exact_statespace()
-    mt_inv = np.linalg.inv(ana.INERTIA + ana.A_INF)
-    nz = a_r.shape[0]
-    m = np.zeros((12 + nz, 12 + nz))
-    m[:6, 6:12] = np.eye(6)
-    m[6:12, :6] = -mt_inv @ stiffness
-    m[6:12, 6:12] = -mt_inv @ damping
-    m[6:12, 12:] = -mt_inv @ c_r
-    m[12:, 6:12] = b_r
-    m[12:, 12:] = a_r
-    return int(np.sum(np.linalg.eigvals(m).real > sigma0))
+    return ana.unstable_eigenvalue_count(ana.INERTIA + ana.A_INF, stiffness, damping, _exact_statespace(),
+                                         sigma0)
 
 
 @pytest.mark.parametrize("case", ["nominal", "negative heave damping", "negative GM", "negative yaw damping"])

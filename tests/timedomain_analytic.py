@@ -136,3 +136,20 @@ def radiation_dataset(omega_e):
         coords={"omega": w, "influenced_dof": DOFS, "radiating_dof": DOFS, "rho": 1025.0, "g": 9.81},
         attrs={"forward_speed": 0.0},
     ).transpose("omega", "radiating_dof", "influenced_dof")
+
+
+def unstable_eigenvalue_count(mass, stiffness, damping, memory, threshold):
+    """Eigenvalues with real part above ``threshold`` of the linear Cummins system assembled as one
+    state matrix (positions, velocities, memory states ``memory = (A, B, C)`` driven by the velocity,
+    force ``-C z``): the second method the convolution root counts are checked against."""
+    a, b, c = memory
+    nz = a.shape[0]
+    minv = np.linalg.inv(mass)
+    big = np.zeros((12 + nz, 12 + nz))
+    big[:6, 6:12] = np.eye(6)
+    big[6:12, :6] = -minv @ stiffness
+    big[6:12, 6:12] = -minv @ damping
+    big[6:12, 12:] = -minv @ c
+    big[12:, 6:12] = b
+    big[12:, 12:] = a
+    return int(np.sum(np.linalg.eigvals(big).real > threshold))
