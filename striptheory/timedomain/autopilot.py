@@ -153,6 +153,11 @@ SPEED_KEEPING_PERIOD = 300.0
 SPEED_KEEPING_DAMPING = 0.7
 SPEED_KEEPING_CORNER = 4.0
 SPEED_KEEPING_ORDER = 2
+#: regular waves: exact notches (depth 0) in the governor's filter at the components' encounter
+#: frequencies above this multiple of its w_n, pole damping ratio SPEED_NOTCH_WIDTH (the governor then
+#: does not act at the wave frequencies: the steady response there is the hull's with dR/dU)
+SPEED_NOTCH_LOWEST = 3.0
+SPEED_NOTCH_WIDTH = 0.2
 
 
 @dataclass(frozen=True)
@@ -221,13 +226,23 @@ def transfer_matrix(terms, s) -> np.ndarray:
     return out
 
 
-def speed_keeping(surge_mass: float, period: float = SPEED_KEEPING_PERIOD) -> KeepingTerm:
+def speed_keeping(surge_mass: float, period: float = SPEED_KEEPING_PERIOD, model=None,
+                  waves=None) -> KeepingTerm:
     """The slow speed keeping on surge: ``k_p = m w_n^2``, ``k_d = 2 zeta m w_n``, ``w_n = 2 pi / period``,
-    low-pass of order SPEED_KEEPING_ORDER at SPEED_KEEPING_CORNER w_n (``m = (M + A_inf)_11``)."""
+    low-pass of order SPEED_KEEPING_ORDER at SPEED_KEEPING_CORNER w_n (``m = (M + A_inf)_11``).
+
+    With ``model`` and ``waves`` of a few distinct encounter frequencies (regular waves,
+    :func:`exact_notch_frequencies`), the filter has one exact notch (depth 0, pole damping ratio
+    SPEED_NOTCH_WIDTH) per ``|w_e|`` above SPEED_NOTCH_LOWEST ``w_n``: the governor's force is then zero
+    at those frequencies, as a governor fed by a wave-filtered speed log would be."""
     wn = 2 * np.pi / float(period)
     m = float(surge_mass)
+    notches = ()
+    if model is not None and waves is not None:
+        notches = exact_notch_frequencies(model, waves, lowest=SPEED_NOTCH_LOWEST * wn) or ()
     return KeepingTerm(0, m * wn**2, 2 * SPEED_KEEPING_DAMPING * m * wn, SPEED_KEEPING_CORNER * wn,
-                       SPEED_KEEPING_ORDER)
+                       SPEED_KEEPING_ORDER, notches, SPEED_NOTCH_WIDTH if notches else 0.5,
+                       0.0 if notches else AUTOPILOT_NOTCH_DEPTH)
 
 
 def heading_candidates(sigma: float, yaw_inertia: float, yaw_stiffness: float, sway_mass: float,

@@ -930,7 +930,7 @@ def simulate(model: CumminsModel | xr.Dataset, waves: WaveComponents, duration: 
             b_visc = b_visc.copy()
             b_visc[0, 0] += drdu
         period = SPEED_KEEPING_PERIOD if speed_keeping == "auto" else float(speed_keeping)
-        keeping.append(speed_keeping_term(model.inertia[0, 0] + a_inf[0, 0], period))
+        keeping.append(speed_keeping_term(model.inertia[0, 0] + a_inf[0, 0], period, model, waves))
         attrs.update(surge_resistance_derivative=drdu, speed_keeping=f"period {period:g} s; "
                      f"{keeping[-1].describe()}")
     if heading_keeping is not None and not filtered:
