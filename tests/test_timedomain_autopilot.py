@@ -21,9 +21,11 @@ from striptheory.timedomain.autopilot import (
     SPEED_KEEPING_DAMPING,
     SPEED_KEEPING_ORDER,
     SPEED_KEEPING_PERIOD,
+    SPEED_NOTCH_LOWEST,
     cascade_statespace,
     filter_sections,
     sections_response,
+    speed_keeping,
 )
 from striptheory.timedomain.resistance import frictional_resistance, resistance_derivative
 from validation.cases import timedomain_raos as case
@@ -408,6 +410,72 @@ def test_following_seas_at_speed_stay_bounded_with_the_speed_keeping(s60, fits):
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             sim.simulate(model, wave, 1500.0, 0.1, speed_keeping="off", **kw)
+
+
+def _governor_scipy(m, notches, width):
+    """The speed governor's force per unit surge velocity, ``(k_p + k_d s) H(s) / s``, from its constants
+    (autopilot.py) with scipy's Butterworth and depth-0 notches from their zeros +-i w0 and poles (zpk)."""
+    wn = 2 * np.pi / SPEED_KEEPING_PERIOD
+    kp, kd = m * wn**2, 2 * SPEED_KEEPING_DAMPING * m * wn
+    b, a = signal.butter(SPEED_KEEPING_ORDER, SPEED_KEEPING_CORNER * wn, analog=True)
+    sections = [(b, a)] + [signal.zpk2tf([1j * w0, -1j * w0], np.roots([1.0, 2 * width * w0, w0**2]), 1.0)
+                           for w0 in notches]
+
+    def g(s):
+        h = 1.0 + 0j
+        for num, den in sections:
+            h = h * np.polyval(num, s) / np.polyval(den, s)
+        return (kp + kd * s) * h / s
+
+    return g
+
+
+def test_speed_governor_is_notched_at_regular_waves_and_leaves_surge_to_the_hull_with_dr_du(s60, fits):
+    """Regular following waves at Fn 0.2 (|w_e| 0.26 and 0.50 rad/s, above SPEED_NOTCH_LOWEST w_n): the
+    governor gets one exact notch per component, so its force there is zero (scipy's filter) and the
+    time-domain surge is the frequency-domain solve of the hull with dR/dU alone (1 %); the un-notched
+    governor would change it by ~0.5 % at 0.26 rad/s (the S-175's following-sea cell at Fn 0.3: 2.2 %).
+    An irregular sea (many components) and a component below the lowest notch get none."""
+    ds, model = s60[0.2]
+    w = np.asarray(ds.omega.values)
+    we = np.abs(model.encounter_frequency(w, 0.0))
+    picks = [int(np.argmin(np.abs(we - target) + (w < 2.0) * 10)) for target in (0.5, 0.26)]
+    waves = WaveComponents(w[picks], np.full(2, 0.3), np.array([0.0, 1.0]), np.zeros(2))
+    m = model.inertia[0, 0] + model.added_mass_inf[0, 0]
+    term = speed_keeping(m, model=model, waves=waves)
+    assert term.notches == pytest.approx(sorted(we[picks]), rel=1e-9) and term.notch_depth == 0.0
+    g_ref = _governor_scipy(m, term.notches, term.notch_width)
+    for w_e in we[picks]:
+        assert abs(term.transfer(-1j * w_e)) < 1e-12 * abs(g_ref(-1j * 0.5 * w_e))
+    for w_e in (0.2, 0.7, 2.0):
+        assert term.transfer(-1j * w_e) == pytest.approx(g_ref(-1j * w_e), rel=1e-9)
+    # without a notch the governor's force at 0.26 rad/s is a few per mille of the surge impedance
+    z11 = m * 0.26**2
+    assert abs(-1j * 0.26 * _governor_scipy(m, (), 0.5)(-1j * 0.26)) > 2e-3 * z11
+    # no notch in an irregular sea, nor below SPEED_NOTCH_LOWEST w_n
+    sea = WaveComponents(np.linspace(0.5, 2.0, 40), np.full(40, 0.01), np.zeros(40), np.zeros(40))
+    assert speed_keeping(m, model=model, waves=sea).notches == ()
+    low = SPEED_NOTCH_LOWEST * 2 * np.pi / SPEED_KEEPING_PERIOD
+    k_low = int(np.argmin(we))  # ~3.1 rad/s waves, |w_e| ~0.008 rad/s
+    assert we[k_low] < low
+    assert speed_keeping(m, model=model, waves=regular_wave(0.1, float(w[k_low]), 0.0)).notches == ()
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        out = sim.simulate(model, waves, 600.0, 0.1, statespace=fits[0.2])
+    a = out.attrs
+    assert "2 exact notches" in a["speed_keeping"]
+    b_visc = np.zeros((6, 6))
+    b_visc[SURGE, SURGE] = a["surge_resistance_derivative"]
+    w_e = np.asarray(model.encounter_frequency(waves.omega, 0.0), dtype=float)
+    t = out.time.values
+    q = case.harmonic_amplitudes(t, out.motion.values, w_e, 200.0)
+    eta = case.harmonic_amplitudes(t, out.wave_elevation.values[:, None], w_e, 200.0)[:, 0]
+    for k, f in enumerate(waves.omega):
+        ref = case.frequency_domain_response(model, f, 0.0, b_visc)[SURGE]
+        x = q[k, SURGE] / eta[k]
+        assert abs(x) == pytest.approx(abs(ref), rel=0.01)
+        assert abs(np.degrees(np.angle(x / ref))) < 1.0
 
 
 def test_time_domain_with_the_autopilot_matches_the_bare_hull_raos_in_bow_seas(s60, bow):

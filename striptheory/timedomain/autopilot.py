@@ -21,7 +21,8 @@ Regular waves (a few distinct encounter frequencies, :func:`exact_notch_frequenc
 depth 0 per distinct ``|w_e|``, ``N_k(s) = (s^2 + w_k^2) / (s^2 + 2 z w_k s + w_k^2)``, so that the
 controller's transfer is exactly zero at every component's frequency (no rudder action at the wave
 frequency, what an adaptive wave-filter autopilot aims at) and the steady wave-frequency response is
-the bare hull's. Irregular seas keep one partial notch at the centre of the encounter band.
+the bare hull's. Irregular seas keep one partial notch at the centre of the encounter band. The speed
+governor (:func:`speed_keeping`) gets the same exact notches in regular waves.
 """
 
 from __future__ import annotations
