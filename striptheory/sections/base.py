@@ -22,6 +22,7 @@ Per unit length, the whole section (both sides).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -77,9 +78,10 @@ class SectionContour:
         """Depth of the deepest point below the waterline [m]."""
         return float(-np.min(self.z))
 
-    @property
+    @cached_property
     def area(self) -> float:
-        """Area of the whole (both sides) underwater section [m^2]."""
+        """Area of the whole (both sides) underwater section [m^2] (computed once: the contour is
+        frozen, and the section solvers and the strip model ask for it several times)."""
         y = np.concatenate([self.y, [0.0]])
         z = np.concatenate([self.z, [0.0]])
         return float(abs(np.sum(y[:-1] * z[1:] - y[1:] * z[:-1])))

@@ -227,6 +227,22 @@ def _port_normals(panels: HalfPanels) -> np.ndarray:
     return np.column_stack([nrm[:, 0], nrm[:, 1], y * nrm[:, 1] - z * nrm[:, 0]])
 
 
+def _full_panels(panels: HalfPanels, nrm: np.ndarray, length: np.ndarray):
+    """:meth:`HalfPanels.full` (the same values) from the port normals ``nrm`` (:func:`_port_normals`)
+    and panel lengths already at hand: the starboard panels are the port ones mirrored, their sway and
+    roll normals of opposite sign."""
+    y, z = panels.mid_y, panels.mid_z
+    ys = np.concatenate([-y[::-1], y])
+    zs = np.concatenate([z[::-1], z])
+    ls = np.concatenate([length[::-1], length])
+    nfull = np.concatenate([nrm[::-1] * _STARBOARD, nrm])
+    return ys, zs, ls, nfull
+
+
+#: sign of the sway, heave and roll normals of a starboard panel against its port mirror image
+_STARBOARD = np.array([-1.0, 1.0, -1.0])
+
+
 def _check_omega(omega, name: str) -> np.ndarray:
     om = np.atleast_1d(np.asarray(omega, dtype=float))
     if om.ndim != 1 or om.size == 0 or not np.all(np.isfinite(om)) or np.any(om <= 0.0):
@@ -245,8 +261,11 @@ def lid_wave_number(contour: SectionContour, safety: float = LID_SAFETY) -> floa
     the bounding rectangle (beam B = 2 max y, draught T) is a lower bound:
     ``K_1 >= (pi / B) coth(pi T / B)``.
     """
-    beam = 2.0 * float(np.max(contour.y))
-    draught = contour.draught
+    return _lid_wave_number(2.0 * float(np.max(contour.y)), contour.draught, safety)
+
+
+def _lid_wave_number(beam: float, draught: float, safety: float) -> float:
+    """:func:`lid_wave_number` of a section of beam ``beam`` and draught ``draught``."""
     return safety * (math.pi / beam) / math.tanh(math.pi * draught / beam)
 
 
@@ -341,8 +360,8 @@ def _solve_fast(panels, kk, rs, ra, lid_from, curv):
 
     n = panels.n
     n_w = kk.size
-    with compiled_section():
-        geometry, inf_s, inf_a = frank_fast_setup(panels.vy, panels.vz, curv, panels.lid_y, rs[0], ra[0])
+    # (the set-up is numpy: no compiled call to guard)
+    geometry, inf_s, inf_a = frank_fast_setup(panels.vy, panels.vz, curv, panels.lid_y, rs[0], ra[0])
     phi_s = np.zeros((n_w, n, rs.shape[2]), dtype=complex)
     phi_a = np.zeros((n_w, n, ra.shape[2]), dtype=complex)
     h_s = np.zeros((n_w, rs.shape[2]), dtype=complex)
@@ -381,7 +400,9 @@ def _lid_from(contour: SectionContour, irregular: str) -> tuple[float, float]:
         return 0.0, 0.0
     if irregular == "none":
         return math.inf, math.inf
-    return lid_wave_number(contour, LID_BLEND), lid_wave_number(contour, LID_SAFETY)
+    beam = 2.0 * float(np.max(contour.y))
+    draught = contour.draught
+    return _lid_wave_number(beam, draught, LID_BLEND), _lid_wave_number(beam, draught, LID_SAFETY)
 
 
 def _prepare(contour: SectionContour, omega, rho: float, g: float, n_panels: int, spacing: str,
@@ -495,19 +516,18 @@ def solve_frank(
     # a_kj + i b_kj / omega = -rho int phi_j n_k dl = -2 rho sum_port (same parity), 0 otherwise
     coef = -2.0 * rho * np.swapaxes((phi_port * length) @ nrm, 1, 2)  # sum over the port panels p
     same = parity[:, None] == parity[None, :]
-    coef = np.where(same[None], coef, 0.0)
-    added_mass = coef.real.copy()
-    damping = (coef.imag * om[:, None, None]).copy()
+    added_mass = np.where(same, coef.real, 0.0)
+    damping = np.where(same, coef.imag * om[:, None, None], 0.0)
     # infinite frequency
     pinf = np.column_stack([pinf_a[:, 0], pinf_s[:, 0], pinf_a[:, 1]]).real  # (n, 3)
-    ainf = -2.0 * rho * np.einsum("pj,pk,p->kj", pinf, nrm, length)
+    ainf = -2.0 * rho * (nrm.T @ (pinf * length[:, None]))
     ainf = np.where(same, ainf, 0.0)
     # far field amplitude per unit displacement amplitude: A = K H, (+y, -y)
     hplus = np.column_stack([h_a[:, 0], h_s[:, 0], h_a[:, 1]])  # (n_w, 3)
     amp = np.empty((n_w, 3, 2), dtype=complex)
     amp[:, :, 0] = kk[:, None] * hplus
     amp[:, :, 1] = kk[:, None] * hplus * parity[None, :]
-    ys, zs, ls, nfull = panels.full()
+    ys, zs, ls, nfull = _full_panels(panels, nrm, length)
     potential = np.concatenate([phi_port[:, :, ::-1] * parity[None, :, None], phi_port], axis=2)
     return SectionHydrodynamics(
         omega=om,

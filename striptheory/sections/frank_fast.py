@@ -211,10 +211,11 @@ def rankine_hull_both(vy, vz, curv):
     numpy (it runs once per section; compiled, it took ~1.6 s of first-call compilation, issue 19).
 
     The same integrals as :func:`rankine_images` with ``w = -1``, ``arc=True`` (round-off apart),
-    organised by vertex: ``ln r^2`` and the polar angle of P - V once per (field point, vertex,
-    copy), shared by the two panels that meet at V; per panel the flat-segment integral
-    ``[u ln r - u]`` plus ``h`` times the subtended angle (the difference of the vertex angles, wrapped to
-    (-pi, pi]), its gradient ``(ln r_a - ln r_b) / 2`` along and the angle across the panel; the self
+    organised by vertex: ``ln r^2`` of P - V once per (field point, vertex, copy), shared by the two
+    panels that meet at V; per panel the flat-segment integral ``[u ln r - u]`` plus ``h`` times the
+    subtended angle (``atan2(L h, u1 u2 + h^2)``, the angle from P - V_a to P - V_b, by ``arctan`` of
+    the ratio: half the cost of ``arctan2``), its gradient ``(ln r_a - ln r_b) / 2`` along and the
+    angle across the panel; the self
     panel (P on the chord: h = 0, the principal value) apart. The circular-arc corrections
     (:func:`arc_correction`) as there: the two-term sagitta expansion for panels farther than NEAR_ARC
     panel lengths, the 16-point Gauss rule for the near ones (gathered).
@@ -240,7 +241,6 @@ def rankine_hull_both(vy, vz, curv):
     ry = py[None, :, None] - sy * vy[None, None, :]
     rz = pz[None, :, None] - sz * vz[None, None, :]
     lr = np.log(ry * ry + rz * rz)
-    th = np.arctan2(rz, ry)
     # flat segments (rankine_segment): tangent of the reflected panel, local coordinates of P
     tys = sy * ty  # (4, 1, n)
     tzs = sz * tz
@@ -249,8 +249,12 @@ def rankine_hull_both(vy, vz, curv):
     h = rz[:, :, :-1] * tys - ry[:, :, :-1] * tzs
     lr1 = lr[:, :, :-1]
     lr2 = lr[:, :, 1:]
-    dh = th[:, :, 1:] - th[:, :, :-1]
-    dh = np.where(dh > np.pi, dh - TWO_PI, np.where(dh < -np.pi, dh + TWO_PI, dh))
+    # the subtended angle from (P - V_a) to (P - V_b): atan2 of their cross product L h and their dot
+    # product u1 u2 + h^2, by arctan of the ratio (about half the cost of arctan2) and +-pi where the
+    # dot product is negative
+    dot = u1 * u2 + h * h
+    dh = np.arctan(ln * h / dot)
+    dh += np.where(dot < 0.0, np.copysign(np.pi, h), 0.0)
     diag = np.arange(n)
     # the self panel: P taken on the chord (h = 0), the tangential principal value only
     u1d = u1[0, diag, diag]
@@ -589,6 +593,17 @@ def lid_weight(kk, lid_on, lid_full):
     return x * x * (3.0 - 2.0 * x)
 
 
+def _real_solve(a, b):
+    """``a^-1 b`` for a real matrix ``a`` and a real or complex ``b`` (n, m): one real LU for the real
+    and imaginary parts side by side (a complex ``b`` would make numpy factor ``a`` as a complex
+    matrix, about four times the work)."""
+    if not np.iscomplexobj(b):
+        return np.linalg.solve(a, b)
+    m = b.shape[1]
+    x = np.linalg.solve(a, np.concatenate((b.real, b.imag), axis=1))
+    return x[:, :m] + 1j * x[:, m:]
+
+
 def frank_fast_setup(vy, vz, curv, lid_y, rhs_s0, rhs_a0):
     """Frequency-independent part of :func:`frank_fast_kernel` for one section: the pair data passed
     to :func:`frank_fast_frequencies` and the K -> inf potentials ``phi_inf_s, phi_inf_a`` (n, n_r)
@@ -604,8 +619,8 @@ def frank_fast_setup(vy, vz, curv, lid_y, rhs_s0, rhs_a0):
     nl = lid_y.size - 1
     nf = n + nl  # field points = unknowns with the lid
     prank_s, drank_s, prank_a, drank_a = rankine_hull_both(vy, vz, curv)
-    phi_inf_s = prank_s @ np.linalg.solve(drank_s, rhs_s0)
-    phi_inf_a = prank_a @ np.linalg.solve(drank_a, rhs_a0)
+    phi_inf_s = prank_s @ _real_solve(drank_s, rhs_s0)
+    phi_inf_a = prank_a @ _real_solve(drank_a, rhs_a0)
     # vertices (hull then lid), panels (first vertex, 1 / (dw/dl) of the direct and mirror panel)
     if nl > 0:
         gy_ = np.concatenate((vy, lid_y))
@@ -637,11 +652,13 @@ def frank_fast_setup(vy, vz, curv, lid_y, rhs_s0, rhs_a0):
     if np.any(wre > 0.0):  # the kernel's exp(W) E1(W) covers Re W <= 0 only
         raise ValueError("section panels above the waterline z = 0")
     # Log w (cut along the positive real axis: arg in [0, 2 pi); 0 at w = 0), real and imaginary parts
-    r = np.hypot(wre, wim)
-    nz = r != 0.0
-    lr = np.log(np.where(nz, r, 1.0))
-    la = np.arctan2(wim, wre)
-    la = np.where(nz, np.where(la < 0.0, la + TWO_PI, la), 0.0)
+    # (Re w <= 0: arg w = pi + arctan(Im w / Re w) where Re w < 0, pi/2 or 3 pi/2 on Re w = 0; arctan of
+    # the ratio and the logarithm of |w|^2 cost about half of arctan2 and hypot)
+    r2 = wre * wre + wim * wim
+    lr = 0.5 * np.log(np.where(r2 != 0.0, r2, 1.0))
+    left = wre < 0.0
+    la = np.where(left, np.arctan(wim / np.where(left, wre, -1.0)) + np.pi,
+                  np.where(wim > 0.0, 0.5 * np.pi, np.where(wim < 0.0, 1.5 * np.pi, 0.0)))
     # panel differences times alpha (direct) and conj(alpha) (mirror), real parts
     dlr = lr[:, pa + 1] - lr[:, pa]
     dla = la[:, pa + 1] - la[:, pa]
