@@ -58,13 +58,15 @@ def main() -> None:
     frank = default_section_solver("frank")
     timings: dict[str, float] = {}
 
-    def timed_solver(contours, w, rho, g):
+    def timed_solver(contours, w, rho, g, **kw):
         t0, c0 = time.perf_counter(), time.process_time()
-        out = frank(contours, w, rho, g)
+        out = frank(contours, w, rho, g, **kw)
         timings["2-D solve"] = timings.get("2-D solve", 0.0) + time.perf_counter() - t0
         timings["2-D cpu"] = timings.get("2-D cpu", 0.0) + time.process_time() - c0
         timings["n_2d"] = timings.get("n_2d", 0) + len(contours) * w.size  # section-frequency solves
         return out
+
+    timed_solver.reuses_setups = frank.reuses_setups  # as the package's solver (the set-ups kept)
 
     kwargs = dict(omega=omega, wave_direction=betas, forward_speed=speeds, method="frank",
                   section_solver=timed_solver, roll_damping={"ikeda": True},
@@ -123,11 +125,13 @@ def pdstrip_sized() -> None:
     frank = default_section_solver("frank")
     spent = [0.0]
 
-    def timed_solver(contours, w, rho, g):
+    def timed_solver(contours, w, rho, g, **kw):
         c0 = time.process_time()
-        out = frank(contours, w, rho, g)
+        out = frank(contours, w, rho, g, **kw)
         spent[0] += time.process_time() - c0
         return out
+
+    timed_solver.reuses_setups = frank.reuses_setups
 
     split = []
     for _ in range(3):  # the package's solver, timed (n_section_solves as for it: a given one turns it off)
@@ -225,6 +229,7 @@ def split_2d(repeats: int = 5) -> None:
         return frequencies(geometry, n, lid_on, lid_full, kks, *rest)
 
     solver = timed("2-D solve", frank)
+    solver.reuses_setups = frank.reuses_setups
     saved = {name: getattr(ff, name) for name in ("_assemble_block", "_solve_block", "rankine_hull_both",
                                                   "frank_fast_setup")}
     import striptheory.sections.frank as fr

@@ -268,13 +268,15 @@ def default_section_solver(method: str, water_depth: float = math.inf) -> Sectio
     A finite ``water_depth`` [m] solves the sections with the finite-depth Green function (Frank
     close-fit, :mod:`striptheory.sections.frank_depth`); ``method="lewis"`` then solves each section's
     *Lewis form* (same breadth, draught and area) by that finite-depth close-fit (the multipole
-    expansion of the Lewis method is a deep-water one), with a warning saying so."""
+    expansion of the Lewis method is a deep-water one), with a warning saying so. The deep-water
+    solver takes an optional ``setups`` dict (Frank: :func:`striptheory.sections.frank.solve_frank`;
+    ``solver.reuses_setups``, used by :mod:`striptheory.strip.section_grid`)."""
     if method not in ("frank", "lewis"):
         raise InputError(f"method must be 'frank' or 'lewis', got {method!r}")
     if math.isfinite(water_depth):
         return _finite_depth_solver(method, float(water_depth))
 
-    def solver(contours, omega, rho, g):
+    def solver(contours, omega, rho, g, setups=None):
         try:
             from striptheory.sections.solve import solve_sections
         except ImportError:  # pragma: no cover - older trees
@@ -288,9 +290,12 @@ def default_section_solver(method: str, water_depth: float = math.inf) -> Sectio
         # vanishing end sections (fewer than 3 points or ~zero area) cannot be panelled: zero data
         a_max = max(c.area for c in contours)
         ok = [c.y.size >= 3 and c.area > 1e-6 * a_max for c in contours]
+        extra = {"setups": setups} if setups is not None and method == "frank" else {}
         solved = iter(solve_sections([c for c, k in zip(contours, ok, strict=True) if k], omega,
-                                     method=method, rho=rho, g=g))
+                                     method=method, rho=rho, g=g, **extra))
         return [next(solved) if k else _null_section(omega, rho, g, method) for k in ok]
+    # Frank keeps a section's frequency-independent work in ``setups`` for the spline grid's refinement
+    solver.reuses_setups = method == "frank"
     return solver
 
 

@@ -182,3 +182,38 @@ def test_threaded_frank_matches_one_thread_and_a_failure_cancels_the_rest():
     with pytest.raises(KeyboardInterrupt):
         interruptible_map(work, range(50), 2)
     assert len(started) < 10  # the items not yet started were cancelled
+
+
+def _same_section(a, b):
+    for name in ("omega", "added_mass", "damping", "added_mass_inf", "potential", "panel_y", "panel_normal"):
+        assert np.array_equal(getattr(a, name), getattr(b, name)), name
+    assert np.array_equal(a.info["far_field_amplitude"], b.info["far_field_amplitude"])
+    assert a.info["n_lid"] == b.info["n_lid"]
+
+
+def test_kept_setup_gives_the_numbers_of_a_fresh_solve_with_the_same_panelling():
+    """solve_frank(setups=...): a second call for the same contour below the first call's highest wave
+    number takes up the kept set-up; it must equal, bit for bit, a fresh solve whose panelling (its lid
+    sized by the highest wave number) is the same, i.e. one with the first call's top frequency added.
+    A call reaching higher, other options or another contour must not take it up."""
+    c = _contour()
+    setups: dict = {}
+    frank.solve_frank(c, OMEGA, n_panels=30, setups=setups)
+    assert list(setups) == [id(c)]
+    lower = 0.5 * (OMEGA[1:] + OMEGA[:-1])[:15]
+    kept = frank.solve_frank(c, lower, n_panels=30, setups=setups)
+    fresh = frank.solve_frank(c, np.append(lower, OMEGA[-1]), n_panels=30)
+    n = lower.size
+    for name in ("added_mass", "damping", "potential"):
+        assert np.array_equal(getattr(kept, name), getattr(fresh, name)[:n]), name
+    assert np.array_equal(kept.added_mass_inf, fresh.added_mass_inf)
+    assert np.array_equal(kept.info["far_field_amplitude"], fresh.info["far_field_amplitude"][:n])
+    # not taken up: a higher top frequency (the lid would be too coarse), other options, another contour
+    higher = np.linspace(0.3, 8.0, 9)
+    _same_section(frank.solve_frank(c, higher, n_panels=30, setups=setups),
+                  frank.solve_frank(c, higher, n_panels=30))
+    _same_section(frank.solve_frank(c, lower, n_panels=40, setups={id(c): setups[id(c)]}),
+                  frank.solve_frank(c, lower, n_panels=40))
+    other = lewis_contour(1.0, 0.8, 0.85, n=40, name="another section")
+    _same_section(frank.solve_frank(other, lower, n_panels=30, setups={id(other): setups[id(c)]}),
+                  frank.solve_frank(other, lower, n_panels=30))

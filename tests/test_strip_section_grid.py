@@ -226,3 +226,29 @@ def test_refined_and_started_fine_sections_agree_solved_together_or_apart():
         assert np.array_equal(a.added_mass, t.added_mass) and np.array_equal(a.potential, t.potential)
         assert np.array_equal(a.info["spline_from_omega"], t.info["spline_from_omega"])
     assert [t.info["spline_from_omega"].size for t in together] == [21, 41, 41]
+
+
+def test_refinement_with_kept_setups_is_bit_identical_to_solving_afresh():
+    """The package's Frank solver keeps each section's frequency-independent work from the first level
+    to its refinements (``reuses_setups``): the splined sections must equal, bit for bit, those of the
+    same solver called without it (every call panels and sets up each section anew, the refinement
+    solving the first level's top frequency again), with the same refinement choices."""
+    from striptheory.api import default_section_solver
+    from striptheory.sections.lewis import lewis_contour
+
+    frank = default_section_solver("frank")
+    assert frank.reuses_setups
+
+    def afresh(contours, omega, rho, g):
+        return frank(contours, omega, rho, g)
+
+    contours = [lewis_contour(1.0, 0.6, s, n=30, name=f"lewis {s}") for s in (0.7, 0.9)]
+    grid = np.linspace(np.sqrt(0.2), np.sqrt(6.0), 40) ** 2
+    records: list = [{}, {}]
+    kept = spline_section_solver(frank, 5, tol=1e-5, record=records[0])(contours, grid, RHO, G)
+    fresh = spline_section_solver(afresh, 5, tol=1e-5, record=records[1])(contours, grid, RHO, G)
+    assert records[0]["refined_sections"] + records[0]["fallback_sections"] == len(contours)  # refined
+    assert records[0]["section_solves"] < records[1]["section_solves"]  # no top frequency solved again
+    for a, b in zip(kept, fresh, strict=True):
+        for name in ("omega", "added_mass", "damping", "potential", "added_mass_inf"):
+            assert np.array_equal(getattr(a, name), getattr(b, name)), name

@@ -289,7 +289,7 @@ def solve_half(
     )
 
 
-def solve_both(panels, wave_numbers, rhs_s, rhs_a, lid_from, curv, kernel="fast"):
+def solve_both(panels, wave_numbers, rhs_s, rhs_a, lid_from, curv, kernel="fast", setup=None):
     """Even and odd problems at all wave numbers with the lid blend ``lid_from = (lid_on, lid_full)``
     (see :func:`~striptheory.sections.frank_fast.frank_fast_kernel`).
 
@@ -297,7 +297,9 @@ def solve_both(panels, wave_numbers, rhs_s, rhs_a, lid_from, curv, kernel="fast"
     :func:`~striptheory.sections.frank_fast.frank_fast_kernel`, ``"reference"`` the per-parity
     :func:`frank_kernel` with the reference E1 (for verification). Returns
     (phi_s, phi_a (n_w, n, n_r), h_s, h_a (n_w, n_r), lid weight (n_w,), phi_inf_s, phi_inf_a (n, n_r):
-    the K -> inf potentials for the first right-hand sides).
+    the K -> inf potentials for the first right-hand sides). ``setup``: the
+    :func:`~striptheory.sections.frank_fast.frank_fast_setup` result of these panels and first
+    right-hand sides if already at hand (fast kernel only), or a list that receives it.
     """
     kk = np.ascontiguousarray(wave_numbers, dtype=float)
     n = panels.n
@@ -308,7 +310,7 @@ def solve_both(panels, wave_numbers, rhs_s, rhs_a, lid_from, curv, kernel="fast"
 
     rs, ra = prep(rhs_s), prep(rhs_a)
     if kernel == "fast":
-        return _solve_fast(panels, kk, rs, ra, lid_from, curv)
+        return _solve_fast(panels, kk, rs, ra, lid_from, curv, setup)
     if kernel != "reference":
         raise InputError(f"kernel must be 'fast' or 'reference', got {kernel!r}")
     inf_s = np.column_stack([frank_kernel_inf(panels.vy, panels.vz, curv, 1.0, np.ascontiguousarray(part))
@@ -352,16 +354,21 @@ def frequency_chunk(n_unknowns: int) -> int:
     return max(1, int(CHUNK_WORK // max(1, n_unknowns) ** 3))
 
 
-def _solve_fast(panels, kk, rs, ra, lid_from, curv):
+def _solve_fast(panels, kk, rs, ra, lid_from, curv, setup=None):
     """:func:`~striptheory.sections.frank_fast.frank_fast_kernel`, the wave numbers in chunks of
     :func:`frequency_chunk` (same numbers bit for bit), each in a
-    :func:`~striptheory.interrupts.compiled_section`."""
+    :func:`~striptheory.interrupts.compiled_section`. ``setup``: the set-up tuple
+    ``(geometry, phi_inf_s, phi_inf_a)`` to use, or a list to which the one made here is appended."""
     from striptheory.interrupts import compiled_section
 
     n = panels.n
     n_w = kk.size
-    # (the set-up is numpy: no compiled call to guard)
-    geometry, inf_s, inf_a = frank_fast_setup(panels.vy, panels.vz, curv, panels.lid_y, rs[0], ra[0])
+    if isinstance(setup, tuple):
+        geometry, inf_s, inf_a = setup
+    else:  # (the set-up is numpy: no compiled call to guard)
+        geometry, inf_s, inf_a = frank_fast_setup(panels.vy, panels.vz, curv, panels.lid_y, rs[0], ra[0])
+        if setup is not None:
+            setup.append((geometry, inf_s, inf_a))
     phi_s = np.zeros((n_w, n, rs.shape[2]), dtype=complex)
     phi_a = np.zeros((n_w, n, ra.shape[2]), dtype=complex)
     h_s = np.zeros((n_w, rs.shape[2]), dtype=complex)
@@ -411,6 +418,14 @@ def _prepare(contour: SectionContour, omega, rho: float, g: float, n_panels: int
 
     Returns ``(omega, K = omega^2 / g, panels, port normals, curvature term)``.
     """
+    om, kk = _checked(contour, omega, rho, g, irregular, kernel)
+    panels = _panels(contour, n_panels, spacing, n_lid, float(kk.max()))
+    curv = panels.curvature_term() if curvature_correction else np.zeros(panels.n)
+    return om, kk, panels, _port_normals(panels), curv
+
+
+def _checked(contour: SectionContour, omega, rho: float, g: float, irregular: str, kernel: str):
+    """Checked frequencies and options of :func:`_prepare`: ``(omega, K = omega^2 / g)``."""
     name = contour.name
     om = _check_omega(omega, name)
     if irregular not in IRREGULAR_OPTIONS:
@@ -422,9 +437,7 @@ def _prepare(contour: SectionContour, omega, rho: float, g: float, n_panels: int
     kk = om * om / g
     if not np.all(np.isfinite(kk)):
         raise InputError(f"{name}: omega up to {float(om.max()):g} rad/s overflows the wave number omega^2/g")
-    panels = _panels(contour, n_panels, spacing, n_lid, float(kk.max()))
-    curv = panels.curvature_term() if curvature_correction else np.zeros(panels.n)
-    return om, kk, panels, _port_normals(panels), curv
+    return om, kk
 
 
 #: default panels on the full contour: the smallest round number that keeps every added-mass and
@@ -448,6 +461,7 @@ def solve_frank(
     curvature_correction: bool = True,
     kernel: str = "fast",
     water_depth: float = math.inf,
+    setups: dict | None = None,
 ) -> SectionHydrodynamics:
     """Added mass, damping and radiation potentials of a section by Frank's close-fit method.
 
@@ -481,6 +495,14 @@ def solve_frank(
     water_depth
         Water depth h [m] (default inf: deep water). Finite: the finite-depth Green function
         (:mod:`striptheory.sections.frank_depth`; ``kernel`` is then not used); must exceed the draught.
+    setups
+        A dict owned by the caller in which the frequency-independent work of the section (panels,
+        Rankine matrices, pair data, K -> inf potentials; deep water, fast kernel) is kept under
+        ``id(contour)`` and taken up again by a later call for the same contour and options whose
+        highest wave number is not above that of the call that made it (the panelling, whose lid is
+        sized by that wave number, is then the same; the numbers are the same as without it, bit for
+        bit). :func:`striptheory.strip.section_grid.spline_section_solver` uses it for the sections it
+        refines; the caller drops the entries it no longer needs.
 
     Returns
     -------
@@ -491,12 +513,25 @@ def solve_frank(
         ``"lid_from_wave_number"``, ``"lid_blend_from_wave_number"`` [1/m] and ``"lid_weight"`` (n_w,)
         (0: plain method, 1: lid, blended in between).
     """
-    om, kk, panels, nrm, curv = _prepare(contour, omega, rho, g, n_panels, spacing, irregular, n_lid,
-                                         curvature_correction, kernel)
+    deep = isinstance(water_depth, int | float) and math.isinf(water_depth) and water_depth > 0
+    options = (n_panels, spacing, irregular, n_lid, curvature_correction, kernel)
+    kept = setups.get(id(contour)) if setups is not None and deep and kernel == "fast" else None
+    if kept is not None and kept[0] is contour and kept[1] == options:
+        om, kk = _checked(contour, omega, rho, g, irregular, kernel)
+        if not float(kk.max()) <= kept[2]:
+            kept = None
+    else:
+        kept = None
+    if kept is None:
+        om, kk, panels, nrm, curv = _prepare(contour, omega, rho, g, n_panels, spacing, irregular, n_lid,
+                                             curvature_correction, kernel)
+        setup = [] if setups is not None and deep and kernel == "fast" else None
+    else:
+        panels, nrm, curv, setup = kept[3:]
     length = panels.length
     n_w = om.size
     lid_from = _lid_from(contour, irregular)
-    if not (isinstance(water_depth, int | float) and math.isinf(water_depth) and water_depth > 0):
+    if not deep:
         from striptheory.finite_depth import check_water_depth
         from striptheory.sections.frank_depth import solve_both_depth
 
@@ -505,8 +540,10 @@ def solve_frank(
             panels, kk, nrm[:, 1], nrm[:, [0, 2]], lid_from, curv, water_depth, g)
     else:
         phi_s, phi_a, h_s, h_a, weight, pinf_s, pinf_a = solve_both(
-            panels, kk, nrm[:, 1], nrm[:, [0, 2]], lid_from, curv, kernel
+            panels, kk, nrm[:, 1], nrm[:, [0, 2]], lid_from, curv, kernel, setup
         )
+        if isinstance(setup, list) and setup:
+            setups[id(contour)] = (contour, options, float(kk.max()), panels, nrm, curv, setup[0])
     # port potentials (n_w, 3, n); starboard follows from the parity
     phi_port = np.empty((n_w, 3, panels.n), dtype=complex)
     phi_port[:, 0] = phi_a[:, :, 0]
@@ -569,7 +606,8 @@ def solve_frank_many(
     """:func:`solve_frank` for each contour (same grid), sections spread over ``threads`` threads.
 
     The numba kernel releases the GIL, so the sections run concurrently; ``threads=1`` (or
-    NUMBA_NUM_THREADS=1) solves them one after the other. ``options`` go to :func:`solve_frank`.
+    NUMBA_NUM_THREADS=1) solves them one after the other. ``options`` go to :func:`solve_frank`
+    (``setups``: one dict for all the sections, each under its own key).
     """
     threads = default_threads() if threads is None else int(threads)
     expe1_table()  # build the shared node table before any thread needs it

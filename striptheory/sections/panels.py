@@ -76,7 +76,7 @@ class HalfPanels:
         ln = self.length
         turn = np.empty(self.n + 1)
         turn[0] = 2.0 * alpha[0]
-        turn[1:-1] = np.angle(np.exp(1j * np.diff(alpha)))
+        turn[1:-1] = _wrap_angle(np.diff(alpha))
         turn[np.abs(turn) > corner_angle] = 0.0
         # curvature at the vertices: turn over the mean length of the two panels that meet there (the
         # keel vertex joins the first panel and its mirror; the waterline vertex copies its neighbour)
@@ -95,6 +95,12 @@ class HalfPanels:
         ny = np.concatenate([-nrm[::-1, 0], nrm[:, 0]])
         nz = np.concatenate([nrm[::-1, 1], nrm[:, 1]])
         return ys, zs, ls, np.column_stack([ny, nz, ys * nz - zs * ny])
+
+
+def _wrap_angle(d: np.ndarray) -> np.ndarray:
+    """Differences ``d`` of two angles in (-pi, pi] taken to (-pi, pi] (as ``np.angle(np.exp(1j d))``,
+    without the complex exponential)."""
+    return np.where(d > np.pi, d - 2.0 * np.pi, np.where(d <= -np.pi, d + 2.0 * np.pi, d))
 
 
 def _clean_polyline(contour: SectionContour) -> tuple[np.ndarray, np.ndarray]:
@@ -132,7 +138,7 @@ def _turn_weighted_length(s, y, z, corners, weight):
     """
     t = np.arctan2(np.diff(z), np.diff(y))
     turn = np.zeros(s.size)
-    turn[1:-1] = np.abs(np.angle(np.exp(1j * np.diff(t))))
+    turn[1:-1] = np.abs(_wrap_angle(np.diff(t)))
     turn[list(corners)] = 0.0
     seg_turn = 0.5 * (turn[:-1] + turn[1:])
     out = np.empty_like(s)

@@ -15,11 +15,18 @@ Each section is refined on its own (nested, the solved nodes kept): if its estim
 and so on while that stays below the grid size; a section still above ``tol`` is solved on the full
 grid. A section whose grid reaches above nu = omega^2 max(B/2, T) / g = :data:`NU_START_FINE` starts
 on the halved grid (``2 n - 1`` nodes) at once: measured, most such sections need it (Wigley III sweep,
-nu up to 24: all 39; Series 60 with the grid stretched to xi 12: 31 of 41), and each solve call repeats
-the frequency-independent work (Frank: ~3 ms a section, as much as ~7 frequencies), so one call on 41
-nodes is cheaper than one on 21 and another on 20. The choice depends on the section and the grid only,
+nu up to 24: all 39; Series 60 with the grid stretched to xi 12: 31 of 41), and a solve call on 20 more
+nodes costs more than those nodes in a call on 41. The choice depends on the section and the grid only,
 so a section's coefficients do not depend on which sections are solved together (with or without the
 progress bar).
+
+A solver marked ``reuses_setups`` (the package's Frank solver, :func:`striptheory.api.default_section_solver`)
+is called with a ``setups`` dict, in which it keeps each section's frequency-independent work (panels,
+Rankine matrices, pair data: ~2 ms a section at 90 panels) from the first level to the refinements; the
+entries of the sections that need no (further) refinement are dropped as soon as that is known, and the
+dict is gone when the call returns. The refinement then solves the midpoints only: another solver is
+given the first level's top frequency as well, so that it sees the same highest wave number (Frank
+sizes its lid by it). Both give the same numbers, bit for bit.
 
 The estimate is a posteriori at no extra solve: the spline through every 2nd node, compared with the
 solved values at the nodes it skips, gives the error at twice the spacing; the spline's own error is
@@ -177,8 +184,11 @@ def spline_section_solver(solver: Callable, n_solve: int = N_SECTION_SOLVES, tol
     section was splined, else ``omega``), ``"spline_error"`` (the largest estimate of a splined section,
     or of the coarsest level if none was), ``"fallback_sections"`` (solved on the full grid),
     ``"refined_sections"`` (splined after refinement) and ``"section_solves"`` (section-frequency solves).
+    A ``solver`` with the attribute ``reuses_setups`` set is called with ``setups=`` (a dict kept for
+    the duration of one call: module docstring).
     """
     n_solve = int(n_solve) | 1  # odd
+    reuse = bool(getattr(solver, "reuses_setups", False))
 
     def solve(contours, omega, rho, g):
         omega = np.asarray(omega, dtype=float)
@@ -186,6 +196,12 @@ def spline_section_solver(solver: Callable, n_solve: int = N_SECTION_SOLVES, tol
             out = solver(contours, omega, rho, g)
             _note(record, omega, 0.0, solves=len(out) * omega.size)
             return out
+        # a solver with ``reuses_setups`` (the package's Frank) keeps each section's frequency-independent
+        # work here from the first level to its refinements (module docstring)
+        setups: dict | None = {} if reuse else None
+
+        def level_solver(cs, w):
+            return solver(cs, w, rho, g, setups=setups) if reuse else solver(cs, w, rho, g)
         s = np.sqrt(omega)
         first = np.linspace(s[0], s[-1], n_solve)
         first[0], first[-1] = s[0], s[-1]
@@ -197,7 +213,7 @@ def spline_section_solver(solver: Callable, n_solve: int = N_SECTION_SOLVES, tol
         solves = 0
         for size in sorted({n.size for n in nodes}):
             group = [i for i, n in enumerate(nodes) if n.size == size]
-            for i, h in zip(group, solver([contours[i] for i in group], nodes[group[0]] ** 2, rho, g),
+            for i, h in zip(group, level_solver([contours[i] for i in group], nodes[group[0]] ** 2),
                             strict=True):
                 level[i] = h
             solves += len(group) * size
@@ -206,16 +222,20 @@ def spline_section_solver(solver: Callable, n_solve: int = N_SECTION_SOLVES, tol
         refined = np.zeros(len(level), dtype=bool)
         while True:
             bad = [i for i, e in enumerate(errs) if e > tol and 2 * nodes[i].size - 1 < omega.size]
+            if setups:
+                for i in set(range(len(contours))) - set(bad):  # done with: free its set-up
+                    setups.pop(id(contours[i]), None)
             if not bad:
                 break
             for size in sorted({nodes[i].size for i in bad}):
                 group = [i for i in bad if nodes[i].size == size]
                 sc = nodes[group[0]]
                 mid = 0.5 * (sc[1:] + sc[:-1])
-                # with the top frequency, so the solver sees the same highest wave number as on the first
-                # level (Frank sizes its lid by it)
-                extra = solver([contours[i] for i in group], np.append(mid, sc[-1]) ** 2, rho, g)
-                solves += len(group) * (mid.size + 1)
+                # the solver must see the same highest wave number as on the first level (Frank sizes its
+                # lid by it): the kept set-up has it, otherwise the top frequency is solved again
+                top = [] if reuse else [sc[-1]]
+                extra = level_solver([contours[i] for i in group], np.append(mid, top) ** 2)
+                solves += len(group) * (mid.size + len(top))
                 for i, m in zip(group, extra, strict=True):
                     level[i] = _refined(level[i], _first_n(m, mid.size))
                     nodes[i] = _interleave(sc, mid)
