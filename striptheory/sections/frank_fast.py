@@ -224,8 +224,8 @@ def rankine_hull_both(vy, vz, curv):
     vz = np.asarray(vz, dtype=np.float64)
     curv = np.asarray(curv, dtype=np.float64)
     n = vy.size - 1
-    dy = np.diff(vy)
-    dz = np.diff(vz)
+    dy = vy[1:] - vy[:-1]
+    dz = vz[1:] - vz[:-1]
     ln = np.hypot(dy, dz)
     ty = dy / ln
     tz = dz / ln
@@ -255,20 +255,21 @@ def rankine_hull_both(vy, vz, curv):
     dot = u1 * u2 + h * h
     dh = np.arctan(ln * h / dot)
     dh += np.where(dot < 0.0, np.copysign(np.pi, h), 0.0)
-    diag = np.arange(n)
-    # the self panel: P taken on the chord (h = 0), the tangential principal value only
-    u1d = u1[0, diag, diag]
-    u2d = u2[0, diag, diag]
-    h[0, diag, diag] = 0.0
-    dh[0, diag, diag] = 0.0
-    lr1 = lr1.copy()
-    lr2 = lr2.copy()
-    lr1[0, diag, diag] = np.log(u1d * u1d)
-    lr2[0, diag, diag] = np.log(u2d * u2d)
     val = 0.5 * (u1 * lr1 - u2 * lr2) - ln + h * dh
     ds = 0.5 * (lr1 - lr2)
     gy = ds * tys - dh * tzs
     gz = ds * tzs + dh * tys
+    # the self panel: P taken on the chord (h = 0), the tangential principal value only (the same
+    # expressions with h = 0 and the angle 0)
+    diag = np.arange(n)
+    u1d = u1[0, diag, diag]
+    u2d = u2[0, diag, diag]
+    l1d = np.log(u1d * u1d)
+    l2d = np.log(u2d * u2d)
+    val[0, diag, diag] = 0.5 * (u1d * l1d - u2d * l2d) - ln
+    dsd = 0.5 * (l1d - l2d)
+    gy[0, diag, diag] = dsd * tys[0, 0]
+    gz[0, diag, diag] = dsd * tzs[0, 0]
     # circular-arc corrections (arc_correction) of the curved panels, all copies but the self panel's own
     arc = (curv != 0.0) & (np.abs(2.0 * curv) <= ARC_MAX_TURN)
     if np.any(arc):

@@ -52,13 +52,13 @@ class HalfPanels:
 
     @property
     def length(self) -> np.ndarray:
-        return np.hypot(np.diff(self.vy), np.diff(self.vz))
+        return np.hypot(_diff(self.vy), _diff(self.vz))
 
     @property
     def normal(self) -> np.ndarray:
         """(n, 2) unit normals (n_y, n_z) out of the body into the fluid (port half)."""
-        dy = np.diff(self.vy)
-        dz = np.diff(self.vz)
+        dy = _diff(self.vy)
+        dz = _diff(self.vz)
         ln = np.hypot(dy, dz)
         return np.column_stack([dz / ln, -dy / ln])
 
@@ -72,11 +72,11 @@ class HalfPanels:
         mirror panel, the waterline vertex copies its neighbour); turns larger than ``corner_angle``
         are real corners and get no correction.
         """
-        alpha = np.arctan2(np.diff(self.vz), np.diff(self.vy))
+        alpha = np.arctan2(_diff(self.vz), _diff(self.vy))
         ln = self.length
         turn = np.empty(self.n + 1)
         turn[0] = 2.0 * alpha[0]
-        turn[1:-1] = _wrap_angle(np.diff(alpha))
+        turn[1:-1] = _wrap_angle(_diff(alpha))
         turn[np.abs(turn) > corner_angle] = 0.0
         # curvature at the vertices: turn over the mean length of the two panels that meet there (the
         # keel vertex joins the first panel and its mirror; the waterline vertex copies its neighbour)
@@ -97,6 +97,12 @@ class HalfPanels:
         return ys, zs, ls, np.column_stack([ny, nz, ys * nz - zs * ny])
 
 
+def _diff(a: np.ndarray) -> np.ndarray:
+    """``np.diff`` of a 1-D array (the same values, without its Python-level overhead: these run
+    several times per section)."""
+    return a[1:] - a[:-1]
+
+
 def _wrap_angle(d: np.ndarray) -> np.ndarray:
     """Differences ``d`` of two angles in (-pi, pi] taken to (-pi, pi] (as ``np.angle(np.exp(1j d))``,
     without the complex exponential)."""
@@ -110,7 +116,7 @@ def _clean_polyline(contour: SectionContour) -> tuple[np.ndarray, np.ndarray]:
     tol = 1e-9 * scale
     y[np.abs(y) < tol] = 0.0
     z[np.abs(z) < tol] = 0.0
-    keep = np.concatenate([[True], np.hypot(np.diff(y), np.diff(z)) > tol])
+    keep = np.concatenate([[True], np.hypot(_diff(y), _diff(z)) > tol])
     y, z = y[keep], z[keep]
     # leading points on the centre line: keep only the last of them
     off_axis = np.nonzero(y > tol)[0]
@@ -136,9 +142,9 @@ def _turn_weighted_length(s, y, z, corners, weight):
     For a circular arc Theta is proportional to s, so the spacing is unchanged; a tight bilge gets
     more panels. Corners (piece ends) keep their positions.
     """
-    t = np.arctan2(np.diff(z), np.diff(y))
+    t = np.arctan2(_diff(z), _diff(y))
     turn = np.zeros(s.size)
-    turn[1:-1] = np.abs(_wrap_angle(np.diff(t)))
+    turn[1:-1] = np.abs(_wrap_angle(_diff(t)))
     turn[list(corners)] = 0.0
     seg_turn = 0.5 * (turn[:-1] + turn[1:])
     out = np.empty_like(s)
@@ -199,13 +205,13 @@ def panel_contour(
         raise InputError(f"{name}: section has zero area (degenerate contour)")
     if contour.draught <= 1e-9 * scale:
         raise InputError(f"{name}: section has zero draught (degenerate contour)")
-    seg = np.hypot(np.diff(y), np.diff(z))
+    seg = np.hypot(_diff(y), _diff(z))
     s = np.concatenate([[0.0], np.cumsum(seg)])
     # corners
-    t = np.column_stack([np.diff(y), np.diff(z)]) / seg[:, None]
+    t = np.column_stack([_diff(y), _diff(z)]) / seg[:, None]
     turn = np.arccos(np.clip(np.sum(t[1:] * t[:-1], axis=1), -1.0, 1.0))
     corners = [0] + [i + 1 for i in np.nonzero(turn > corner_angle)[0]] + [y.size - 1]
-    pieces = np.diff(s[corners])
+    pieces = _diff(s[corners])
     n_half = n_panels // 2
     if n_half < len(pieces):
         raise InputError(f"{name}: n_panels = {n_panels} is too small for {len(pieces)} contour pieces")
