@@ -499,9 +499,10 @@ def solve_frank(
         A dict owned by the caller in which the frequency-independent work of the section (panels,
         Rankine matrices, pair data, K -> inf potentials; deep water, fast kernel) is kept under
         ``id(contour)`` and taken up again by a later call for the same contour and options whose
-        highest wave number is not above that of the call that made it (the panelling, whose lid is
-        sized by that wave number, is then the same; the numbers are the same as without it, bit for
-        bit). :func:`striptheory.strip.section_grid.spline_section_solver` uses it for the sections it
+        highest wave number is not above that of the call that made it. The panelling (its lid sized
+        by that call's highest wave number) is then the one of that call: the numbers are, bit for bit,
+        those of a call without ``setups`` on the same frequencies plus that highest one.
+        :func:`striptheory.strip.section_grid.spline_section_solver` uses it for the sections it
         refines; the caller drops the entries it no longer needs.
 
     Returns
