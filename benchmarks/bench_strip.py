@@ -26,11 +26,11 @@ alternately): fresh-install first-call compilation 15.1 -> 11.1 s (9.9 s in a qu
 kernel 0.17-0.18 s, set-up 0.08-0.09 s); full sweep 0.706 / 0.602 -> 0.681 / 0.648 s; CLI process
 2.99 / 2.60 -> 2.77 / 2.81 s. Targets 0.25 s / 0.5 s / 1.5 s / 10 s.
 
-Measured (issue 19, h19x, 2026-12-24 12:12-12:17, load 3.5-4.5 on the 2 shared cores, CPU; ``194d911``
-and h19x alternately): ``split`` over 5 pairs, min / median: ``compute_rao`` 0.360 / 0.384 ->
-0.334 / 0.368 s, 2-D solve 0.291 / 0.315 -> 0.269 / 0.299 s (kernel, unchanged, 0.168 / 0.182 ->
-0.168 / 0.180 s; the 2-D solve without it 0.123 / 0.138 -> 0.101 / 0.117 s; per-section set-up 0.080 /
-0.087 -> 0.065 / 0.072 s); full sweep 0.762 / 0.733 -> 0.679 / 0.721 s (2 pairs); numba compilation
+Measured (issue 19, h19x, 2026-12-24 12:12-12:23, load 3.5-4.5 on the 2 shared cores, CPU; ``194d911``
+and h19x alternately): ``split`` over 10 pairs, min / median: ``compute_rao`` 0.360 / 0.388 ->
+0.320 / 0.361 s, 2-D solve 0.291 / 0.316 -> 0.265 / 0.289 s (kernel, unchanged, 0.168 / 0.180 ->
+0.168 / 0.178 s; the 2-D solve without it 0.123 / 0.138 -> 0.097 / 0.111 s; per-section set-up 0.080 /
+0.086 -> 0.063 / 0.070 s); full sweep 0.762 / 0.733 -> 0.679 / 0.721 s (2 pairs); numba compilation
 unchanged (same 26 functions; 14.1 / 13.4 -> 12.5 / 14.6 s on this load).
 """
 
