@@ -312,9 +312,11 @@ def rankine_hull_both(vy, vz, curv):
             bz = az - oz[k, j]
             ra2 = ay * ay + az * az
             rb2 = by * by + bz * bz
-            wa = wg[j] / ra2
-            wb = wj[j] / rb2
-            val[k, i, j] += 0.5 * np.sum(wj[j] * np.log(rb2) - wg[j] * np.log(ra2), axis=1)
+            wgn = wg[j]  # (the weights of each near pair's panel, gathered once)
+            wjn = wj[j]
+            wa = wgn / ra2
+            wb = wjn / rb2
+            val[k, i, j] += 0.5 * np.sum(wjn * np.log(rb2) - wgn * np.log(ra2), axis=1)
             gy[k, i, j] += np.sum(wb * by - wa * ay, axis=1)
             gz[k, i, j] += np.sum(wb * bz - wa * az, axis=1)
     # copies with the image weight w = -1 (ln r1 - ln r2), panel plus (s = +1) or minus its mirror
