@@ -25,6 +25,13 @@ alternately): fresh-install first-call compilation 15.1 -> 11.1 s (9.9 s in a qu
 0.409 / 0.400 -> 0.359 / 0.363 s (``split``: 0.383 / 0.389 -> 0.368 / 0.397 s; 2-D part 0.30-0.33 s:
 kernel 0.17-0.18 s, set-up 0.08-0.09 s); full sweep 0.706 / 0.602 -> 0.681 / 0.648 s; CLI process
 2.99 / 2.60 -> 2.77 / 2.81 s. Targets 0.25 s / 0.5 s / 1.5 s / 10 s.
+
+Measured (issue 19, h19x, 2026-12-24 12:12-12:23, load 3.5-4.5 on the 2 shared cores, CPU; ``194d911``
+and h19x alternately): ``split`` over 10 pairs, min / median: ``compute_rao`` 0.360 / 0.388 ->
+0.320 / 0.361 s, 2-D solve 0.291 / 0.316 -> 0.265 / 0.289 s (kernel, unchanged, 0.168 / 0.180 ->
+0.168 / 0.178 s; the 2-D solve without it 0.123 / 0.138 -> 0.097 / 0.111 s; per-section set-up 0.080 /
+0.086 -> 0.063 / 0.070 s); full sweep 0.762 / 0.733 -> 0.679 / 0.721 s (2 pairs); numba compilation
+unchanged (same 26 functions; 14.1 / 13.4 -> 12.5 / 14.6 s on this load).
 """
 
 from __future__ import annotations
@@ -58,13 +65,15 @@ def main() -> None:
     frank = default_section_solver("frank")
     timings: dict[str, float] = {}
 
-    def timed_solver(contours, w, rho, g):
+    def timed_solver(contours, w, rho, g, **kw):
         t0, c0 = time.perf_counter(), time.process_time()
-        out = frank(contours, w, rho, g)
+        out = frank(contours, w, rho, g, **kw)
         timings["2-D solve"] = timings.get("2-D solve", 0.0) + time.perf_counter() - t0
         timings["2-D cpu"] = timings.get("2-D cpu", 0.0) + time.process_time() - c0
         timings["n_2d"] = timings.get("n_2d", 0) + len(contours) * w.size  # section-frequency solves
         return out
+
+    timed_solver.reuses_setups = frank.reuses_setups  # as the package's solver (the set-ups kept)
 
     kwargs = dict(omega=omega, wave_direction=betas, forward_speed=speeds, method="frank",
                   section_solver=timed_solver, roll_damping={"ikeda": True},
@@ -123,11 +132,13 @@ def pdstrip_sized() -> None:
     frank = default_section_solver("frank")
     spent = [0.0]
 
-    def timed_solver(contours, w, rho, g):
+    def timed_solver(contours, w, rho, g, **kw):
         c0 = time.process_time()
-        out = frank(contours, w, rho, g)
+        out = frank(contours, w, rho, g, **kw)
         spent[0] += time.process_time() - c0
         return out
+
+    timed_solver.reuses_setups = frank.reuses_setups
 
     split = []
     for _ in range(3):  # the package's solver, timed (n_section_solves as for it: a given one turns it off)
@@ -225,6 +236,7 @@ def split_2d(repeats: int = 5) -> None:
         return frequencies(geometry, n, lid_on, lid_full, kks, *rest)
 
     solver = timed("2-D solve", frank)
+    solver.reuses_setups = frank.reuses_setups
     saved = {name: getattr(ff, name) for name in ("_assemble_block", "_solve_block", "rankine_hull_both",
                                                   "frank_fast_setup")}
     import striptheory.sections.frank as fr
