@@ -21,6 +21,7 @@ from striptheory.timedomain.autopilot import (
     SPEED_KEEPING_DAMPING,
     SPEED_KEEPING_ORDER,
     SPEED_KEEPING_PERIOD,
+    SPEED_NOTCH_HIGHEST,
     SPEED_NOTCH_LOWEST,
     cascade_statespace,
     filter_sections,
@@ -435,7 +436,9 @@ def test_speed_governor_is_notched_at_regular_waves_and_leaves_surge_to_the_hull
     governor gets one exact notch per component, so its force there is zero (scipy's filter) and the
     time-domain surge is the frequency-domain solve of the hull with dR/dU alone (1 %); the un-notched
     governor would change it by ~0.5 % at 0.26 rad/s (the S-175's following-sea cell at Fn 0.3: 2.2 %).
-    An irregular sea (many components) and a component below the lowest notch get none."""
+    An irregular sea (many components) and components below SPEED_NOTCH_LOWEST or above
+    SPEED_NOTCH_HIGHEST w_n (head seas; there the plain governor's force is below 1e-3 of the surge
+    inertia force, checked here) get none."""
     ds, model = s60[0.2]
     w = np.asarray(ds.omega.values)
     we = np.abs(model.encounter_frequency(w, 0.0))
@@ -459,6 +462,11 @@ def test_speed_governor_is_notched_at_regular_waves_and_leaves_surge_to_the_hull
     k_low = int(np.argmin(we))  # ~3.1 rad/s waves, |w_e| ~0.008 rad/s
     assert we[k_low] < low
     assert speed_keeping(m, model=model, waves=regular_wave(0.1, float(w[k_low]), 0.0)).notches == ()
+    high = SPEED_NOTCH_HIGHEST * 2 * np.pi / SPEED_KEEPING_PERIOD
+    head = regular_wave(0.1, 1.0, np.pi)
+    w_head = abs(float(model.encounter_frequency(1.0, np.pi)))
+    assert w_head > high and speed_keeping(m, model=model, waves=head).notches == ()
+    assert abs(-1j * high * _governor_scipy(m, (), 0.5)(-1j * high)) < 1e-3 * m * high**2
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")

@@ -155,10 +155,15 @@ SPEED_KEEPING_DAMPING = 0.7
 SPEED_KEEPING_CORNER = 4.0
 SPEED_KEEPING_ORDER = 2
 #: regular waves: exact notches (depth 0) in the governor's filter at the components' encounter
-#: frequencies above this multiple of its w_n, pole damping ratio SPEED_NOTCH_WIDTH (the governor then
-#: does not act at the wave frequencies: the steady response there is the hull's with dR/dU)
+#: frequencies above this multiple of its w_n (and below SPEED_NOTCH_HIGHEST), pole damping ratio
+#: SPEED_NOTCH_WIDTH (the governor then does not act at the wave frequencies: the steady response there
+#: is the hull's with dR/dU)
 SPEED_NOTCH_LOWEST = 3.0
 SPEED_NOTCH_WIDTH = 0.2
+#: ... and below this multiple of w_n: above it the plain governor's force is below 1e-3 of the surge
+#: inertia force (``k_d |H| / (m w) ~ 2 zeta (corner / w)^2 w_n / w``, 8e-4 at 30 w_n), and no notch
+#: states are added for it (head seas: none)
+SPEED_NOTCH_HIGHEST = 30.0
 
 
 @dataclass(frozen=True)
@@ -234,13 +239,15 @@ def speed_keeping(surge_mass: float, period: float = SPEED_KEEPING_PERIOD, model
 
     With ``model`` and ``waves`` of a few distinct encounter frequencies (regular waves,
     :func:`exact_notch_frequencies`), the filter has one exact notch (depth 0, pole damping ratio
-    SPEED_NOTCH_WIDTH) per ``|w_e|`` above SPEED_NOTCH_LOWEST ``w_n``: the governor's force is then zero
-    at those frequencies, as a governor fed by a wave-filtered speed log would be."""
+    SPEED_NOTCH_WIDTH) per ``|w_e|`` between SPEED_NOTCH_LOWEST and SPEED_NOTCH_HIGHEST ``w_n``: the
+    governor's force is then zero at those frequencies, as a governor fed by a wave-filtered speed log
+    would be."""
     wn = 2 * np.pi / float(period)
     m = float(surge_mass)
     notches = ()
     if model is not None and waves is not None:
-        notches = exact_notch_frequencies(model, waves, lowest=SPEED_NOTCH_LOWEST * wn) or ()
+        notches = exact_notch_frequencies(model, waves, lowest=SPEED_NOTCH_LOWEST * wn,
+                                          highest=SPEED_NOTCH_HIGHEST * wn) or ()
     return KeepingTerm(0, m * wn**2, 2 * SPEED_KEEPING_DAMPING * m * wn, SPEED_KEEPING_CORNER * wn,
                        SPEED_KEEPING_ORDER, notches, SPEED_NOTCH_WIDTH if notches else 0.5,
                        0.0 if notches else AUTOPILOT_NOTCH_DEPTH)
@@ -331,12 +338,13 @@ def encounter_band(model, waves) -> tuple[float, float] | None:
 
 
 def exact_notch_frequencies(model, waves, lowest: float = 0.0, max_notches: int = MAX_NOTCHES,
-                            merge: float = NOTCH_MERGE):
+                            merge: float = NOTCH_MERGE, highest: float = np.inf):
     """The distinct encounter frequencies ``|w_e|`` [rad/s] (ascending) of the waves' components with
     energy, those within ``merge`` (relative) of each other taken as one (their mean); None when there
-    are more than ``max_notches`` (an irregular sea: the band design) or none above ``lowest`` (and
-    1e-6 rad/s). Components below ``lowest`` get no notch (the loop acts there: a notch inside its
-    bandwidth would undo the heading keeping)."""
+    are more than ``max_notches`` (an irregular sea: the band design; counted before ``highest``) or
+    none between ``lowest`` (and 1e-6 rad/s) and ``highest``. Components below ``lowest`` get no notch
+    (the loop acts there: a notch inside its bandwidth would undo the heading keeping), nor those above
+    ``highest``."""
     we = np.abs(np.asarray(model.encounter_frequency(waves.omega, waves.direction), dtype=float))
     we = np.sort(we[(we > max(1e-6, float(lowest))) & (np.asarray(waves.amplitude, dtype=float) > 0)])
     groups: list[list[float]] = []
@@ -347,7 +355,8 @@ def exact_notch_frequencies(model, waves, lowest: float = 0.0, max_notches: int 
             groups.append([float(w)])
     if not groups or len(groups) > max_notches:
         return None
-    return tuple(float(np.mean(g)) for g in groups)
+    out = tuple(float(np.mean(g)) for g in groups if np.mean(g) <= highest)
+    return out or None
 
 
 #: at most this many state-space-stable candidates are put to ``accept`` (the convolution's own check)
