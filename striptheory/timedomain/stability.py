@@ -14,6 +14,7 @@
 from __future__ import annotations
 
 import numpy as np
+import scipy.linalg
 
 from striptheory.conventions import DOF_NAMES
 from striptheory.errors import InputError
@@ -153,6 +154,21 @@ def _kernel_laplace_s(kernel, h, s_values, chunk=512):
     return out.reshape(len(s_values), 6, 6)
 
 
+def shifted_triangular_solve(tri, rhs, s) -> np.ndarray:
+    """``X_k = (s_k I - T)^-1 R`` for every shift ``s_k``, ``T`` (n, n) upper triangular, ``R`` (n, m):
+    (n_s, n, m), by one back substitution vectorised over the shifts (O(n^2 m) per shift, against
+    O(n^3) for a fresh solve)."""
+    t = np.asarray(tri)
+    r = np.asarray(rhs)
+    s = np.asarray(s)
+    n = t.shape[0]
+    x = np.zeros((s.size, n, r.shape[1]), dtype=complex)
+    for i in range(n - 1, -1, -1):
+        acc = r[i][None, :] + np.einsum("j,wjm->wm", t[i, i + 1:], x[:, i + 1:, :])
+        x[:, i, :] = acc / (s - t[i, i])[:, None]
+    return x
+
+
 def convolution_unstable_count(inertia, added_mass_inf, stiffness, damping, kernel, h, memory=None, *,
                                omega_max: float | None = None, n_omega: int = 3000) -> tuple[int, float]:
     """Number of closed-loop roots with ``Re s > sigma0`` of the Cummins model **with the convolution
@@ -183,11 +199,15 @@ def convolution_unstable_count(inertia, added_mass_inf, stiffness, damping, kern
         a_r, b_r, c_r = (np.asarray(m, dtype=float) for m in memory)
         lam_r, v = np.linalg.eig(a_r)
         # a defective (or nearly) A_r, e.g. controller sections sharing a pole: no eigenvector basis,
-        # G(s) by direct solves instead
+        # G(s) through the complex Schur form instead (unitary, so always well conditioned)
         modal = bool(np.linalg.cond(v) < 1e10)
         if modal:
             vb = np.linalg.solve(v, b_r)
             cv = c_r @ v
+        else:
+            tri, q = scipy.linalg.schur(a_r.astype(complex), output="complex")
+            qb = q.conj().T @ b_r
+            cq = c_r @ q
 
     def phase(w):
         s = sigma0 + 1j * w
@@ -197,11 +217,7 @@ def convolution_unstable_count(inertia, added_mass_inf, stiffness, damping, kern
             if modal:
                 g = np.einsum("ik,wk,kj->wij", cv, 1.0 / (s[:, None] - lam_r[None]), vb)
             else:
-                eye = np.eye(a_r.shape[0])
-                g = np.concatenate([c_r[None] @ np.linalg.solve(s[i:i + 256, None, None] * eye - a_r,
-                                                                np.broadcast_to(b_r, (len(s[i:i + 256]),)
-                                                                                + b_r.shape))
-                                    for i in range(0, len(s), 256)])
+                g = np.einsum("ik,wkj->wij", cq, shifted_triangular_solve(tri, qb, s))
             z = z + s[:, None, None] * g
         return np.angle(np.linalg.slogdet(z)[0])
 
