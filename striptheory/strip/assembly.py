@@ -20,11 +20,21 @@ from striptheory.strip.excitation import (
     damping_fraction,
     depth_factors,
     diffraction,
+    diffraction_from_haskind,
     froude_krylov,
     incident_normal_velocity,
     mirror_parity,
 )
-from striptheory.strip.excitation_fast import heading_excitation, trig_table
+from striptheory.strip.excitation_fast import (
+    froude_krylov_from_sums,
+    haskind_pairs,
+    heading_excitation,
+    port_factors,
+    sine_excitation,
+    split_potentials,
+    trig_table,
+    x_phase,
+)
 from striptheory.strip.model import StripModel
 from striptheory.strip.radiation import (
     infinite_frequency_added_mass,
@@ -103,7 +113,6 @@ def strip_coefficients(model: StripModel, omega, wave_direction, forward_speed, 
     moments = radiation_moments(model, x_ref, speed_terms)
     finite = bool(np.isfinite(water_depth))
     if finite:
-        from striptheory.finite_depth import incident_wave as finite_depth_wave
         from striptheory.waves import finite_depth_wave_number
         k = np.asarray(finite_depth_wave_number(omega, water_depth, model.g), dtype=float)
     else:
@@ -115,7 +124,6 @@ def strip_coefficients(model: StripModel, omega, wave_direction, forward_speed, 
     fd = np.empty((n_u, n_b, n_w, 6), dtype=complex)
     we = np.empty((n_u, n_b, n_w))
     weff = np.empty((n_u, n_b, n_w))
-    factors = None if finite else depth_factors(model, k)
     fraction = damping_fraction(model) if speed_terms == "gb" else None
     volume = section_hydrostatics(model)["volume"]
     surge_ratio = surge_added_mass / (model.rho * volume) if volume > 0 else 0.0
@@ -137,6 +145,29 @@ def strip_coefficients(model: StripModel, omega, wave_direction, forward_speed, 
         am[iu] = (z.real / w_eff[:, None, None] ** 2).reshape(n_b, n_w, 6, 6)
         bd[iu] = (z.imag / w_eff[:, None, None]).reshape(n_b, n_w, 6, 6)
     parity = mirror_parity(model)
+    if not finite and parity:  # deep water, mirror-image panels: the work shared by sin b
+        _excitation_by_sine(model, omega, betas, speeds, we, weff, x_ref, y_ref, t, parity, speed_terms,
+                            fraction, surge_ratio, fk, fd, progress)
+    else:
+        _excitation_by_heading(model, omega, betas, speeds, we, x_ref, y_ref, t, parity, speed_terms,
+                               fraction, surge_ratio, omega_floor, water_depth, fk, fd, progress)
+    a_inf = infinite_frequency_added_mass(moments)
+    a_inf[0, 0] += surge.added_mass_inf
+    a_inf = t.T @ a_inf @ t
+    return StripCoefficients(omega=omega, wave_direction=betas, forward_speed=speeds, encounter_omega=we,
+                             omega_effective=weff, added_mass=am, radiation_damping=bd, froude_krylov=fk,
+                             diffraction=fd, added_mass_inf=a_inf, reference_point=ref)
+
+
+def _excitation_by_heading(model, omega, betas, speeds, we, x_ref, y_ref, t, parity, speed_terms, fraction,
+                           surge_ratio, omega_floor, water_depth, fk, fd, progress) -> None:
+    """Froude-Krylov and diffraction forces heading by heading (finite depth, or panels that are not
+    mirror pairs), into ``fk``, ``fd`` (n_u, n_b, n_w, 6)."""
+    finite = bool(np.isfinite(water_depth))
+    if finite:
+        from striptheory.finite_depth import incident_wave as finite_depth_wave
+    n_b = betas.size
+    factors = None if finite else depth_factors(model, omega**2 / model.g)
     # cos, sin of k y sin b: b and pi - b share them (sin equal to round-off); the headings taken in
     # the order of sin b, so that only one table is kept at a time
     sines = [round(float(np.sin(b)), 14) for b in betas]
@@ -167,12 +198,65 @@ def strip_coefficients(model: StripModel, omega, wave_direction, forward_speed, 
             fd[iu, ib] = fd_strip @ t
             if progress is not None:
                 progress(1)
-    a_inf = infinite_frequency_added_mass(moments)
-    a_inf[0, 0] += surge.added_mass_inf
-    a_inf = t.T @ a_inf @ t
-    return StripCoefficients(omega=omega, wave_direction=betas, forward_speed=speeds, encounter_omega=we,
-                             omega_effective=weff, added_mass=am, radiation_damping=bd, froude_krylov=fk,
-                             diffraction=fd, added_mass_inf=a_inf, reference_point=ref)
+
+
+#: the factor of the folded incident normal velocity per mode (sway, heave, roll):
+#: :func:`striptheory.strip.excitation_fast.sine_excitation`
+_FOLD_FACTOR = np.array([1j, 1.0, 1j])
+
+
+def _excitation_by_sine(model, omega, betas, speeds, we, weff, x_ref, y_ref, t, parity, speed_terms,
+                        fraction, surge_ratio, fk, fd, progress) -> None:
+    """Froude-Krylov and diffraction forces in deep water on mirror-image panels, into ``fk``, ``fd``.
+
+    The headings are taken by sin b (b and pi - b share it): the panel sums and the real weights of
+    the folded normal velocity once per sin b (:func:`striptheory.strip.excitation_fast.sine_excitation`),
+    the Haskind sums once per (wave frequency, 2-D grid frequency) pair that some heading and speed of
+    that sin b interpolates from (:func:`~striptheory.strip.excitation_fast.haskind_pairs`; at U = 0
+    both headings and, at 90 deg, every speed share them), then per heading and speed the linear
+    interpolation of those sums, the x phase and the strip integration
+    (:func:`striptheory.strip.excitation.diffraction_from_haskind`). Equal to the heading-by-heading
+    formulation up to round-off (tests/test_strip_fast_paths.py).
+    """
+    n_grid = model.omega.size
+    n_w = omega.size
+    k = omega**2 / model.g
+    amp = k * (-1j * model.g / omega)
+    idx, tt = model.interpolation(weff)                       # (n_u, n_b, n_w)
+    idx1 = np.minimum(idx + 1, n_grid - 1)
+    row = np.arange(n_w) * n_grid
+    lo_key = np.where(tt == 1.0, idx1, idx) + row             # a zero weight shares the other point's sum
+    hi_key = np.where(tt == 0.0, idx, idx1) + row
+    sines = np.round(np.sin(betas), 14)
+    factors = port_factors(model, omega, parity)
+    potential = split_potentials(model.potential, parity)
+    for sin_b in np.unique(sines):
+        members = np.flatnonzero(sines == sin_b)
+        keys, inverse = np.unique(np.stack([lo_key[:, members], hi_key[:, members]]), return_inverse=True)
+        inverse = inverse.reshape((2, speeds.size, members.size, n_w))
+        sums, q = sine_excitation(model, omega, float(np.sin(betas[members[0]])), factors)
+        pairs = haskind_pairs(potential, q, keys // n_grid, keys % n_grid)
+        for jb, ib in enumerate(members):
+            b = float(betas[ib])
+            phase = x_phase(model, omega, b, x_ref, y_ref)
+            fk_strip = froude_krylov_from_sums(model, omega, b, sums, phase, x_ref)
+            fk_b = fk_strip @ t
+            factor = -(amp[:, None] * phase)[:, :, None] * _FOLD_FACTOR
+            for iu, u in enumerate(speeds):
+                w_e = we[iu, ib]
+                w1 = tt[iu, ib][:, None, None]
+                sums_e = (1.0 - w1) * pairs[inverse[0, iu, jb]] + w1 * pairs[inverse[1, iu, jb]]
+                neg = w_e < 0
+                if np.any(neg):
+                    sums_e[neg] = np.conj(sums_e[neg])
+                fd_strip = diffraction_from_haskind(model, w_e, factor * sums_e, u, x_ref, idx[iu, ib],
+                                                    tt[iu, ib], speed_terms=speed_terms, fraction=fraction)
+                # surge diffraction as in _excitation_by_heading
+                fd_strip[:, 0] = surge_ratio * (w_e / omega) * fk_strip[:, 0]
+                fk[iu, ib] = fk_b
+                fd[iu, ib] = fd_strip @ t
+                if progress is not None:
+                    progress(1)
 
 
 #: rows per block of the Kramers-Kronig evaluation (bounds its (rows, quadrature nodes) temporaries)

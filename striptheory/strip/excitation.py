@@ -77,8 +77,13 @@ def depth_factors(model: StripModel, k: np.ndarray):
 
     ``G1 = int_0^z exp(k s) ds = expm1(kz)/k``, ``G2 = int_0^z s exp(k s) ds``.
     """
+    return panel_depth_factors(model.panel_z, k)
+
+
+def panel_depth_factors(panel_z: np.ndarray, k: np.ndarray):
+    """:func:`depth_factors` of panels at depths ``panel_z`` (n_s, n_p) [m, <= 0]."""
     kc = k[:, None, None]
-    z = model.panel_z[None]
+    z = np.asarray(panel_z)[None]
     kz = kc * z
     exp_kz = np.exp(kz)
     small = np.abs(kz) < 1e-4
@@ -260,6 +265,17 @@ def diffraction(model: StripModel, omega, omega_e, beta: float, forward_speed: f
     w_eff = np.maximum(np.abs(omega_e), floor)
     i, t = model.interpolation(w_eff)
     g_s = -haskind_contraction(model.potential, i, t, omega_e < 0, dphi, parity=parity)
+    return diffraction_from_haskind(model, omega_e, g_s, forward_speed, x_ref, i, t,
+                                    speed_terms=speed_terms, fraction=fraction)
+
+
+def diffraction_from_haskind(model: StripModel, omega_e: np.ndarray, g_s: np.ndarray, forward_speed: float,
+                             x_ref: float, i: np.ndarray, t: np.ndarray, speed_terms: str = "stf",
+                             fraction: np.ndarray | None = None) -> np.ndarray:
+    """The diffraction force (n, 6) of :func:`diffraction` from the sectional Haskind integrals
+    ``g_s`` (n, n_s, 3) = ``-integral(psi_m d phi0/dn dl)`` at the signed encounter frequencies
+    ``omega_e`` (``i``, ``t``: their grid interval and weight, :meth:`StripModel.interpolation` of
+    ``max(|omega_e|, floor)``; for the GB fraction)."""
     d0, d1, e = strip_operators()
     U = float(forward_speed)
     f_d = _global(model, 1j * omega_e[:, None, None] * g_s, x_ref)
