@@ -37,8 +37,9 @@ from striptheory.strip.excitation_fast import (
 )
 from striptheory.strip.model import StripModel
 from striptheory.strip.radiation import (
+    added_mass_damping,
+    impedance_operators,
     infinite_frequency_added_mass,
-    radiation_impedance,
     radiation_moments,
 )
 from striptheory.strip.restoring import rigid_transform, section_hydrostatics
@@ -138,12 +139,14 @@ def strip_coefficients(model: StripModel, omega, wave_direction, forward_speed, 
     weff[:] = np.maximum(np.abs(we), floor)
     # the surge pair at every encounter frequency at once (many coincide: all headings at U = 0)
     a11, b11 = _surge_at(surge, weff)
-    for iu, u in enumerate(speeds):  # radiation: all headings of one speed at once
-        z, w_eff = radiation_impedance(model, moments, we[iu].ravel(), u, omega_floor)
-        z[:, 0, 0] += w_eff**2 * a11[iu].ravel() + 1j * w_eff * b11[iu].ravel()
-        z = t.T @ z @ t
-        am[iu] = (z.real / w_eff[:, None, None] ** 2).reshape(n_b, n_w, 6, 6)
-        bd[iu] = (z.imag / w_eff[:, None, None]).reshape(n_b, n_w, 6, 6)
+    # radiation: the impedance operators on the 2-D grid moved to the reference point once, then every
+    # (U, beta, omega) by one interpolation; the surge pair enters as A11, B11 times T^T e1 e1^T T
+    ops = t.T @ impedance_operators(model, moments) @ t
+    surge_dyad = np.outer(t[0], t[0])
+    for iu, u in enumerate(speeds):
+        a_u, b_u, _ = added_mass_damping(model, ops, we[iu].ravel(), u, omega_floor)
+        am[iu] = (a_u + a11[iu].reshape(-1, 1, 1) * surge_dyad).reshape(n_b, n_w, 6, 6)
+        bd[iu] = (b_u + b11[iu].reshape(-1, 1, 1) * surge_dyad).reshape(n_b, n_w, 6, 6)
     parity = mirror_parity(model)
     if not finite and parity:  # deep water, mirror-image panels: the work shared by sin b
         _excitation_by_sine(model, omega, betas, speeds, we, weff, x_ref, y_ref, t, parity, speed_terms,
@@ -220,6 +223,7 @@ def _excitation_by_sine(model, omega, betas, speeds, we, weff, x_ref, y_ref, t, 
     """
     n_grid = model.omega.size
     n_w = omega.size
+    n_s = model.x.size
     k = omega**2 / model.g
     amp = k * (-1j * model.g / omega)
     idx, tt = model.interpolation(weff)                       # (n_u, n_b, n_w)
@@ -242,21 +246,23 @@ def _excitation_by_sine(model, omega, betas, speeds, we, weff, x_ref, y_ref, t, 
             fk_strip = froude_krylov_from_sums(model, omega, b, sums, phase, x_ref)
             fk_b = fk_strip @ t
             factor = -(amp[:, None] * phase)[:, :, None] * _FOLD_FACTOR
-            for iu, u in enumerate(speeds):
-                w_e = we[iu, ib]
-                w1 = tt[iu, ib][:, None, None]
-                sums_e = (1.0 - w1) * pairs[inverse[0, iu, jb]] + w1 * pairs[inverse[1, iu, jb]]
-                neg = w_e < 0
-                if np.any(neg):
-                    sums_e[neg] = np.conj(sums_e[neg])
-                fd_strip = diffraction_from_haskind(model, w_e, factor * sums_e, u, x_ref, idx[iu, ib],
-                                                    tt[iu, ib], speed_terms=speed_terms, fraction=fraction)
-                # surge diffraction as in _excitation_by_heading
-                fd_strip[:, 0] = surge_ratio * (w_e / omega) * fk_strip[:, 0]
-                fk[iu, ib] = fk_b
-                fd[iu, ib] = fd_strip @ t
-                if progress is not None:
-                    progress(1)
+            w_e = we[:, ib]                                          # all speeds at once: (n_u, n_w)
+            w1 = tt[:, ib][:, :, None, None]
+            sums_e = (1.0 - w1) * pairs[inverse[0, :, jb]] + w1 * pairs[inverse[1, :, jb]]
+            neg = w_e < 0
+            if np.any(neg):
+                sums_e[neg] = np.conj(sums_e[neg])
+            u_all = np.repeat(speeds, n_w)
+            fd_strip = diffraction_from_haskind(model, w_e.ravel(), (factor * sums_e).reshape(-1, n_s, 3),
+                                                u_all, x_ref, idx[:, ib].ravel(), tt[:, ib].ravel(),
+                                                speed_terms=speed_terms, fraction=fraction)
+            fd_strip = fd_strip.reshape(speeds.size, n_w, 6)
+            # surge diffraction as in _excitation_by_heading
+            fd_strip[:, :, 0] = surge_ratio * (w_e / omega) * fk_strip[:, 0]
+            fk[:, ib] = fk_b
+            fd[:, ib] = fd_strip @ t
+            if progress is not None:
+                progress(speeds.size)
 
 
 #: rows per block of the Kramers-Kronig evaluation (bounds its (rows, quadrature nodes) temporaries)

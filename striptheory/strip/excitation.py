@@ -275,15 +275,16 @@ def diffraction_from_haskind(model: StripModel, omega_e: np.ndarray, g_s: np.nda
     """The diffraction force (n, 6) of :func:`diffraction` from the sectional Haskind integrals
     ``g_s`` (n, n_s, 3) = ``-integral(psi_m d phi0/dn dl)`` at the signed encounter frequencies
     ``omega_e`` (``i``, ``t``: their grid interval and weight, :meth:`StripModel.interpolation` of
-    ``max(|omega_e|, floor)``; for the GB fraction)."""
+    ``max(|omega_e|, floor)``; for the GB fraction); ``forward_speed`` a scalar or one per case (n,)."""
     d0, d1, e = strip_operators()
-    U = float(forward_speed)
+    U = np.asarray(forward_speed, dtype=float)       # a scalar, or one speed per case
+    u_c = U[:, None] if U.ndim else U
     f_d = _global(model, 1j * omega_e[:, None, None] * g_s, x_ref)
-    if U != 0.0:
-        f_d = f_d + U * (np.einsum("s,nsm->nm", model.weights, g_s) @ e)  # (sum_s w_s g_s) E
+    if np.any(U != 0.0):  # (a zero speed adds exact zeros)
+        f_d = f_d + u_c * (np.einsum("s,nsm->nm", model.weights, g_s) @ e)  # (sum_s w_s g_s) E
         if model.transom:
             d_a = d0 + (model.x[0] - x_ref) * d1
-            f_d = f_d - U * np.einsum("nm,mj->nj", g_s[:, 0], d_a)
+            f_d = f_d - u_c * np.einsum("nm,mj->nj", g_s[:, 0], d_a)
         if speed_terms == "gb":
             r = fraction if fraction is not None else damping_fraction(model)
             i1 = np.minimum(i + 1, model.omega.size - 1)
@@ -293,7 +294,7 @@ def diffraction_from_haskind(model: StripModel, omega_e: np.ndarray, g_s: np.nda
             corr = np.einsum("s,nsm->nm", model.weights, rg) @ e
             if model.transom:
                 corr = corr - np.einsum("nm,mj->nj", rg[:, 0], d0 + (model.x[0] - x_ref) * d1)
-            f_d = f_d - U * corr
+            f_d = f_d - u_c * corr
     return -model.rho * f_d
 
 

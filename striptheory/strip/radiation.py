@@ -106,10 +106,47 @@ def radiation_moments(model: StripModel, x_ref: float, speed_terms: str = "stf")
     return RadiationMoments(i0, i1, i2, j0, j1, h_aft, hbar_aft, a0, a1, a2, float(xr[0]))
 
 
-def _interp(model: StripModel, values: np.ndarray, omega_abs: np.ndarray) -> np.ndarray:
-    i, t = model.interpolation(omega_abs)
+def impedance_operators(model: StripModel, moments: RadiationMoments) -> np.ndarray:
+    """The strip-frame impedance split by powers of U on the 2-D grid: (n_grid, 3, 6, 6) complex
+    ``O0, O1, O2`` with ``Z(w, U) = w^2 O0(w) + i w U O1(w) + U^2 O2(w)``.
+
+    ``O0 = S_DD``, ``O1 = S_DE - T_ED (+ D_A^T hbar_A D_A)``, ``O2 = T_EE (- D_A^T hbar_A E)`` (the
+    transom terms with a transom): the operators are linear in the moments, so their linear
+    interpolation between grid frequencies is that of the moments (up to round-off)."""
+    d0, d1, e = strip_operators()
+    i0, i1, i2, j0, j1 = moments.i0, moments.i1, moments.i2, moments.j0, moments.j1
+    ops = np.empty((i0.shape[0], 3, 6, 6), dtype=complex)
+    ops[:, 0] = d0.T @ i0 @ d0 + d0.T @ i1 @ d1 + d1.T @ i1 @ d0 + d1.T @ i2 @ d1
+    ops[:, 1] = (d0.T @ i0 + d1.T @ i1) @ e - e.T @ (j0 @ d0 + j1 @ d1)
+    ops[:, 2] = e.T @ j0 @ e
+    if model.transom:
+        d_a = d0 + moments.x_aft * d1
+        ops[:, 1] += d_a.T @ moments.hbar_aft @ d_a
+        ops[:, 2] -= d_a.T @ moments.hbar_aft @ e
+    return ops
+
+
+def added_mass_damping(model: StripModel, operators: np.ndarray, omega_e, forward_speed,
+                       omega_floor: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``A = Re Z / w^2``, ``B = Im Z / w`` (n, 6, 6) and ``w = max(|omega_e|, floor)`` (n,) from the
+    grid operators of :func:`impedance_operators` (any congruence ``T^T O T`` applied to them);
+    ``forward_speed`` a scalar or one speed per frequency. Real arithmetic: ``A = Re O0 - (U / w) Im O1
+    + (U / w)^2 Re O2``, ``B = w Im O0 + U Re O1 + (U^2 / w) Im O2``."""
+    floor = model.omega[0] if omega_floor is None else float(omega_floor)
+    w = np.maximum(np.abs(np.atleast_1d(np.asarray(omega_e, dtype=float))), floor)
+    u = np.broadcast_to(np.asarray(forward_speed, dtype=float), w.shape)
+    ops = np.asarray(operators)
+    table = np.concatenate([ops.real, ops.imag], axis=1)  # (n_grid, 6, 6, 6)
+    i, t = model.interpolation(w)
     i1 = np.minimum(i + 1, model.omega.size - 1)
-    return values[i] * (1.0 - t)[:, None, None] + values[i1] * t[:, None, None]
+    tc = t[:, None, None, None]
+    o = table[i] * (1.0 - tc) + table[i1] * tc
+    r = (u / w)[:, None, None]
+    wc = w[:, None, None]
+    uc = u[:, None, None]
+    a = o[:, 0] - r * o[:, 4] + r**2 * o[:, 2]
+    b = wc * o[:, 3] + uc * o[:, 1] + (uc * r) * o[:, 5]
+    return a, b, w
 
 
 def radiation_impedance(model: StripModel, moments: RadiationMoments, omega_e, forward_speed: float,
@@ -132,20 +169,13 @@ def radiation_impedance(model: StripModel, moments: RadiationMoments, omega_e, f
     floor = model.omega[0] if omega_floor is None else float(omega_floor)
     w = np.maximum(np.abs(np.atleast_1d(np.asarray(omega_e, dtype=float))), floor)
     U = float(forward_speed)
-    d0, d1, e = strip_operators()
-    i0, i1, i2 = (_interp(model, m, w) for m in (moments.i0, moments.i1, moments.i2))
-    j0, j1 = (_interp(model, m, w) for m in (moments.j0, moments.j1))
-    s_dd = (d0.T @ i0 @ d0 + d0.T @ i1 @ d1 + d1.T @ i1 @ d0 + d1.T @ i2 @ d1)
-    s_de = (d0.T @ i0 + d1.T @ i1) @ e
-    t_ed = e.T @ (j0 @ d0 + j1 @ d1)
-    t_ee = e.T @ j0 @ e
+    ops = impedance_operators(model, moments)
+    i, t = model.interpolation(w)
+    i1 = np.minimum(i + 1, model.omega.size - 1)
+    tc = t[:, None, None, None]
+    o = ops[i] * (1.0 - tc) + ops[i1] * tc
     wc = w[:, None, None]
-    z = wc**2 * s_dd + 1j * wc * U * (s_de - t_ed) + U**2 * t_ee
-    if model.transom and U != 0.0:
-        hbar_a = _interp(model, moments.hbar_aft, w)
-        d_a = d0 + moments.x_aft * d1
-        p_a = -1j * wc * d_a + U * e
-        z = z - U * (d_a.T @ hbar_a @ p_a)
+    z = wc**2 * o[:, 0] + 1j * wc * U * o[:, 1] + U**2 * o[:, 2]
     return z, w
 
 

@@ -414,18 +414,24 @@ def _kk_prepare(nu: np.ndarray, b: np.ndarray, ratio_at_zero: float | None):
 @njit(cache=True)
 def _pv_sum(nodes, weights, f_nodes, w, f_w, df_w, near, out):  # pragma: no cover - numba
     """``out[i] = sum_j weights[j] (f_nodes[j] - f_w[i]) / ((nodes[j] - w[i]) (nodes[j] + w[i]))``, the
-    divided difference replaced by the derivative ``df_w[i]`` where |nodes[j] - w[i]| < near."""
+    divided difference replaced by the derivative ``df_w[i]`` where |nodes[j] - w[i]| < near.
+
+    The nodes in the outer loop and the frequencies in the inner one (independent sums, each in the
+    nodes' order), one division per term: the inner loop runs in SIMD lanes."""
     for i in range(w.size):
-        acc = 0.0
-        wi = w[i]
-        for j in range(nodes.size):
-            d = nodes[j] - wi
+        out[i] = 0.0
+    for j in range(nodes.size):
+        nj = nodes[j]
+        fj = f_nodes[j]
+        wj = weights[j]
+        for i in range(w.size):
+            d = nj - w[i]
+            sm = nj + w[i]
             if abs(d) < near:
-                r = df_w[i]
+                term = df_w[i] / sm
             else:
-                r = (f_nodes[j] - f_w[i]) / d
-            acc += weights[j] * (r / (nodes[j] + wi))
-        out[i] = acc
+                term = (fj - f_w[i]) / (d * sm)
+            out[i] += wj * term
 
 
 def _kk_evaluate(prep, w: np.ndarray, added_mass_zero: float) -> tuple[np.ndarray, float]:
