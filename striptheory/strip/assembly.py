@@ -26,6 +26,7 @@ from striptheory.strip.excitation import (
     mirror_parity,
 )
 from striptheory.strip.excitation_fast import (
+    COS_SIN_MAX_ARGUMENT,
     froude_krylov_from_sums,
     haskind_pairs,
     heading_excitation,
@@ -148,7 +149,9 @@ def strip_coefficients(model: StripModel, omega, wave_direction, forward_speed, 
         am[iu] = (a_u + a11[iu].reshape(-1, 1, 1) * surge_dyad).reshape(n_b, n_w, 6, 6)
         bd[iu] = (b_u + b11[iu].reshape(-1, 1, 1) * surge_dyad).reshape(n_b, n_w, 6, 6)
     parity = mirror_parity(model)
-    if not finite and parity:  # deep water, mirror-image panels: the work shared by sin b
+    shared = (not finite and parity and np.max(k, initial=0.0) * np.max(np.abs(model.panel_y), initial=0.0)
+              <= COS_SIN_MAX_ARGUMENT)
+    if shared:  # deep water, mirror-image panels: the work shared by sin b
         _excitation_by_sine(model, omega, betas, speeds, we, weff, x_ref, y_ref, t, parity, speed_terms,
                             fraction, surge_ratio, fk, fd, progress)
     else:

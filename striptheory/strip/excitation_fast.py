@@ -298,6 +298,49 @@ def sine_excitation(model: StripModel, omega, sin_b: float, factors: tuple[np.nd
     return sums, q
 
 
+#: above this |k y sin b| the reduction of :func:`_cos_sin` loses digits (its 3-part pi/2 is exact
+#: for |n| < 2^20 multiples); :func:`striptheory.strip.assembly.strip_coefficients` then takes the
+#: heading-by-heading path with the library's cos and sin
+COS_SIN_MAX_ARGUMENT = 1.0e5
+
+
+@njit(inline="always")
+def _cos_sin(x):  # pragma: no cover - numba
+    """cos x and sin x to ~2e-16 absolute for |x| <= :data:`COS_SIN_MAX_ARGUMENT`, in straight-line
+    arithmetic that runs in SIMD lanes (the library's cos and sin do not): Cody-Waite reduction by
+    pi/2 with a three-part pi/2, then the minimax polynomials of fdlibm's ``__kernel_sin`` and
+    ``__kernel_cos`` on |r| <= pi/4 (Sun Microsystems' fdlibm coefficients), and the quadrant by
+    selection. Checked against numpy's cos and sin in tests/test_strip_fast_paths.py."""
+    fn = math.floor(x * 6.36619772367581382433e-01 + 0.5)
+    r = ((x - fn * 1.57079632673412561417e+00) - fn * 6.07710050630396597660e-11) \
+        - fn * 2.02226624871116645580e-21
+    z = r * r
+    sr = r + r * z * (-1.66666666666666324348e-01 + z * (8.33333333332248946124e-03 + z * (
+        -1.98412698298579493134e-04 + z * (2.75573137070700676789e-06 + z * (
+            -2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))))
+    cr = 1.0 - 0.5 * z + z * z * (4.16666666666666019037e-02 + z * (-1.38888888888741095749e-03 + z * (
+        2.48015872894767294178e-05 + z * (-2.75573143513906633035e-07 + z * (
+            2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))))
+    quadrant = fn - 4.0 * math.floor(fn * 0.25)  # 0, 1, 2, 3
+    sn = sr if quadrant == 0.0 else (cr if quadrant == 1.0 else (-sr if quadrant == 2.0 else -cr))
+    c = cr if quadrant == 0.0 else (-sr if quadrant == 1.0 else (-cr if quadrant == 2.0 else sr))
+    return c, sn
+
+
+def cos_sin(x) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_cos_sin` of an array (for the tests)."""
+    x = np.ascontiguousarray(x, dtype=float).ravel()
+    c, sn = np.empty_like(x), np.empty_like(x)
+    _cos_sin_array(x, c, sn)
+    return c, sn
+
+
+@njit(cache=True)
+def _cos_sin_array(x, c, sn):  # pragma: no cover - numba
+    for i in range(x.size):
+        c[i], sn[i] = _cos_sin(x[i])
+
+
 @njit(cache=True)
 def _sine_kernel(k, sin_b, py, f, sums, q):  # pragma: no cover - numba
     """Fills ``sums`` and ``q`` of :func:`sine_excitation` (the formulas of :func:`_heading_kernel`
@@ -310,9 +353,7 @@ def _sine_kernel(k, sin_b, py, f, sums, q):  # pragma: no cover - numba
                 sums[n, c6, s] = 0.0
         for j in range(n_q):
             for s in range(n_s):
-                arg = t * py[j, s]
-                c = math.cos(arg)
-                sn = math.sin(arg)
+                c, sn = _cos_sin(t * py[j, s])
                 e_sway = f[n, 0, j, s]
                 e_heave = f[n, 1, j, s]
                 sums[n, 0, s] += e_sway * sn

@@ -147,9 +147,14 @@ def kato_friction_coefficient(reynolds):
 
 
 def _friction(area, r_f, omega, phi_a, u, lpp, rho, nu):
-    period = 2.0 * np.pi / omega
-    rn = 3.22 * r_f**2 * phi_a**2 / (period * nu)
-    cf = kato_friction_coefficient(rn)
+    """Kato's friction component at ``omega`` and ``phi_a`` (broadcast together). ``Rn = c omega phi_a^2``
+    (``c = 3.22 r_f^2 / (2 pi nu)``), so the powers of :func:`kato_friction_coefficient` split into
+    powers of ``c omega`` and of ``phi_a``, each taken on its own array (a table of frequencies times
+    amplitudes needs a power per frequency and per amplitude, not per entry)."""
+    omega = np.asarray(omega, dtype=float)
+    phi_a = np.asarray(phi_a, dtype=float)
+    cw = 3.22 * r_f**2 * omega / (2.0 * np.pi * nu)
+    cf = 1.328 * cw**-0.5 / phi_a + 0.014 * (cw**-0.114 * phi_a**-0.228)
     b0 = 4.0 / (3.0 * np.pi) * rho * area * r_f**3 * phi_a * omega * cf
     return b0 * (1.0 + 4.1 * u / (omega * lpp))
 
@@ -439,6 +444,7 @@ def ikeda_roll_damping(
         raise InputError("roll_amplitude must be finite and > 0 rad")
     if np.any(phi > 1.0):
         raise InputError("roll_amplitude looks like degrees (> 1 rad); give radians")
+    w_in, phi_in = w, phi
     w, phi = np.broadcast_arrays(w, phi)
     og = -zg
 
@@ -451,7 +457,9 @@ def ikeda_roll_damping(
         raise InputError("hull_part was prepared for other sections (station positions differ)")
     secs, wet, x = hull_part.sections, hull_part.wet, hull_part.x
     area, r_f = hull_part.area, hull_part.r_f
-    friction = _friction(area, r_f, w, phi, u, lpp, rho, nu)
+    friction = _friction(area, r_f, w_in, phi_in, u, lpp, rho, nu)
+    if friction.shape != w.shape:
+        friction = np.broadcast_to(friction, w.shape).copy()
 
     # eddy: sectional C_R d^4 integrated along x
     eddy0 = 4.0 / (3.0 * np.pi) * rho * w * phi * hull_part.eddy_integral
