@@ -28,11 +28,8 @@ from striptheory.strip.excitation import (
 from striptheory.strip.excitation_fast import (
     COS_SIN_MAX_ARGUMENT,
     froude_krylov_from_sums,
-    haskind_pairs,
     heading_excitation,
-    port_factors,
-    sine_excitation,
-    split_potentials,
+    shared_excitation,
     trig_table,
     x_phase,
 )
@@ -216,11 +213,11 @@ def _excitation_by_sine(model, omega, betas, speeds, we, weff, x_ref, y_ref, t, 
     """Froude-Krylov and diffraction forces in deep water on mirror-image panels, into ``fk``, ``fd``.
 
     The headings are taken by sin b (b and pi - b share it): the panel sums and the real weights of
-    the folded normal velocity once per sin b (:func:`striptheory.strip.excitation_fast.sine_excitation`),
-    the Haskind sums once per (wave frequency, 2-D grid frequency) pair that some heading and speed of
-    that sin b interpolates from (:func:`~striptheory.strip.excitation_fast.haskind_pairs`; at U = 0
-    both headings and, at 90 deg, every speed share them), then per heading and speed the linear
-    interpolation of those sums, the x phase and the strip integration
+    the folded normal velocity once per sin b, the Haskind sums once per (wave frequency, 2-D grid
+    frequency) pair that some heading and speed of that sin b interpolates from (at U = 0 both
+    headings and, at 90 deg, every speed share them), all in one compiled pass
+    (:func:`striptheory.strip.excitation_fast.shared_excitation`); then per heading, all speeds at
+    once, the linear interpolation of those sums, the x phase and the strip integration
     (:func:`striptheory.strip.excitation.diffraction_from_haskind`). Equal to the heading-by-heading
     formulation up to round-off (tests/test_strip_fast_paths.py).
     """
@@ -235,14 +232,14 @@ def _excitation_by_sine(model, omega, betas, speeds, we, weff, x_ref, y_ref, t, 
     lo_key = np.where(tt == 1.0, idx1, idx) + row             # a zero weight shares the other point's sum
     hi_key = np.where(tt == 0.0, idx, idx1) + row
     sines = np.round(np.sin(betas), 14)
-    factors = port_factors(model, omega, parity)
-    potential = split_potentials(model.potential, parity)
+    classes = []
     for sin_b in np.unique(sines):
         members = np.flatnonzero(sines == sin_b)
         keys, inverse = np.unique(np.stack([lo_key[:, members], hi_key[:, members]]), return_inverse=True)
-        inverse = inverse.reshape((2, speeds.size, members.size, n_w))
-        sums, q = sine_excitation(model, omega, float(np.sin(betas[members[0]])), factors)
-        pairs = haskind_pairs(potential, q, keys // n_grid, keys % n_grid)
+        classes.append((members, keys, inverse.reshape((2, speeds.size, members.size, n_w))))
+    all_sums, all_pairs = shared_excitation(model, omega, [float(np.sin(betas[m[0]])) for m, _, _ in classes],
+                                            [kc for _, kc, _ in classes], parity)
+    for (members, _, inverse), sums, pairs in zip(classes, all_sums, all_pairs, strict=True):
         for jb, ib in enumerate(members):
             b = float(betas[ib])
             phase = x_phase(model, omega, b, x_ref, y_ref)

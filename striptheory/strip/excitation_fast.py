@@ -244,58 +244,77 @@ def _heading_kernel_full(k, omega, sin_b, cos_b, x_rel, y_ref, cos_t, sin_t, exp
 # the potentials, linear in them, so that each (wave frequency, 2-D grid frequency) pair is summed once
 # for every heading and speed that needs it (:func:`striptheory.strip.assembly.strip_coefficients`).
 
-def port_factors(model: StripModel, omega, fold: int) -> tuple[np.ndarray, np.ndarray]:
-    """The heading-independent panel factors of :func:`sine_excitation` on the port panels of
-    mirror-image sections (``fold`` > 0): (n, 6, n_p - fold, n_s) ``e l n_y``, ``e l n_z``,
-    ``e l n_roll``, ``G1 l n_z``, ``G2 l n_z``, ``G1 l n_z y`` with ``e = exp(k z)`` and G1, G2 of
-    :func:`striptheory.strip.excitation.depth_factors` (k = omega^2 / g), and the panels' y
-    (n_p - fold, n_s): stations last, so that the compiled loops run over contiguous stations."""
-    from striptheory.strip.excitation import panel_depth_factors
-
-    omega = np.atleast_1d(np.asarray(omega, dtype=float))
-    port = slice(int(fold), None)
-    py, pz, plen = (np.ascontiguousarray(a[:, port].T, dtype=float)
-                    for a in (model.panel_y, model.panel_z, model.panel_length))
-    nrm = [np.ascontiguousarray(model.panel_normal[:, port, c].T, dtype=float) for c in range(3)]
-    exp_kz, (g1, g2) = panel_depth_factors(pz, omega**2 / model.g)     # (n, n_port, n_s)
-    factors = np.empty((omega.size, 6) + pz.shape)
-    el = np.multiply(exp_kz, plen, out=exp_kz)
-    lnz = plen * nrm[1]
-    for c in range(3):
-        np.multiply(el, nrm[c], out=factors[:, c])
-    np.multiply(g1, lnz, out=factors[:, 3])
-    np.multiply(g2, lnz, out=factors[:, 4])
-    np.multiply(factors[:, 3], py, out=factors[:, 5])
-    return factors, py
-
-
-def sine_excitation(model: StripModel, omega, sin_b: float, factors: tuple[np.ndarray, np.ndarray]
-                    ) -> tuple[np.ndarray, np.ndarray]:
-    """The heading-independent panel sums of one sin b on mirror-image panels.
+def shared_excitation(model: StripModel, omega, sines, keys, fold: int
+                      ) -> tuple[list[np.ndarray], list[np.ndarray]]:
+    """The heading-independent panel sums and the Haskind sums of every sin b, on the port panels of
+    mirror-image sections (``fold`` > 0), deep water.
 
     Parameters
     ----------
-    model : the strip model; omega : (n,) wave frequencies [rad/s]; sin_b : sin of the wave direction;
-    factors : :func:`port_factors` of the model at ``omega``.
+    model : the strip model; omega : (n,) wave frequencies [rad/s];
+    sines : (n_c,) the distinct sin b;
+    keys : per sin b, the sorted (wave frequency, 2-D grid frequency) pairs its headings and speeds
+        interpolate from, as ``n * n_grid + i`` (n_grid the model's 2-D grid size);
+    fold : the first port panel (:func:`striptheory.strip.excitation.mirror_parity`).
 
     Returns
     -------
-    sums : (n, 6, n_s) real: the sums over the port panels of ``factors`` times ``sin``, ``cos``,
-        ``sin``, ``cos``, ``cos``, ``sin`` of ``k y sin b``; the Froude-Krylov force of a heading follows
-        with its x phase (:func:`froude_krylov_from_sums`).
-    q : (n, 2, n_p - fold, n_s) real weights of the folded incident normal velocity: ``d phi0/dn dl``
-        of :func:`striptheory.strip.excitation.incident_normal_velocity` (folded) is
-        ``a (1j q[:, 0], q[:, 1])`` with ``a = k (-i g / omega) exp(i k ((x - x_ref) cos b - y_ref
-        sin b))`` per frequency and station.
+    sums : per sin b, (n, 6, n_s) real: over the port panels, ``sum e l n_y sin``, ``sum e l n_z cos``,
+        ``sum e l n_roll sin``, ``sum G1 l n_z cos``, ``sum G2 l n_z cos``, ``sum G1 l n_z y sin`` with
+        ``e = exp(k z)``, ``cos``, ``sin`` of ``k y sin b``, G1, G2 the depth integrals of
+        :func:`striptheory.strip.excitation.depth_factors` (k = omega^2 / g); a heading's Froude-Krylov
+        force follows with its x phase (:func:`froude_krylov_from_sums`).
+    pairs : per sin b, (n_keys, n_s, 3) complex: ``P = sum_p psi_m(w_i)[s, p] q_par(m)[n, s, p]`` with
+        the real weights of the folded incident normal velocity ``q_0 = 2 e l (n_z sin + sin b n_y cos)``
+        (sway, roll) and ``q_1 = 2 e l (n_z cos - sin b n_y sin)`` (heave): the folded sum of
+        :func:`striptheory.strip.excitation.haskind_contraction` is ``a (1j P_0, P_1, 1j P_2)`` with
+        ``a = k (-i g / omega) exp(i k ((x - x_ref) cos b - y_ref sin b))`` per frequency and station,
+        at a frequency between two grid points the same linear interpolation of the sums at both (up
+        to round-off), and for negative encounter frequencies their conjugate (q is real).
+
+    One compiled pass over the wave frequencies (:func:`_shared_kernel`): the depth factors of a
+    frequency are read once for every sin b, its weights q stay in cache for the Haskind sums.
     """
-    omega = np.ascontiguousarray(np.atleast_1d(np.asarray(omega, dtype=float)))
-    k = omega**2 / model.g
-    f, py = factors
-    n, _, n_q, n_s = f.shape
-    sums = np.empty((n, 6, n_s))
-    q = np.empty((n, 2, n_q, n_s))
-    _sine_kernel(k, float(sin_b), py, f, sums, q)
-    return sums, q
+    from striptheory.interrupts import compiled_section
+    from striptheory.strip.excitation import panel_depth_factors
+
+    omega = np.atleast_1d(np.asarray(omega, dtype=float))
+    k = np.ascontiguousarray(omega**2 / model.g)
+    n_w, n_grid = omega.size, model.omega.size
+    port = slice(int(fold), None)
+    # the port panels with the stations last, so that the compiled loops run over contiguous stations
+    py, pz, plen = (np.ascontiguousarray(a[:, port].T, dtype=float)
+                    for a in (model.panel_y, model.panel_z, model.panel_length))
+    nrm = np.ascontiguousarray(model.panel_normal[:, port].transpose(2, 1, 0), dtype=float)  # (3, n_q, n_s)
+    exp_kz, (g1, g2) = panel_depth_factors(pz, k)                      # (n, n_q, n_s)
+    el = np.multiply(exp_kz, plen, out=exp_kz)
+    lnz = plen * nrm[1]
+    pot = np.asarray(model.potential)[..., port]
+    shape = (pot.shape[0], 3, pot.shape[3], pot.shape[1])
+    pot_re, pot_im = np.empty(shape), np.empty(shape)
+    pot_re[...] = pot.real.transpose(0, 2, 3, 1)
+    pot_im[...] = pot.imag.transpose(0, 2, 3, 1)
+    n_c, n_s = len(keys), py.shape[1]
+    counts = np.array([kc.size for kc in keys], dtype=np.int64)
+    base = np.concatenate([[0], np.cumsum(counts)])
+    start = np.empty((n_c, n_w + 1), dtype=np.int64)
+    for c, kc in enumerate(keys):
+        start[c] = base[c] + np.searchsorted(kc // n_grid, np.arange(n_w + 1), side="left")
+    pair_i = np.ascontiguousarray(np.concatenate([kc % n_grid for kc in keys]), dtype=np.int64)
+    sums = np.empty((n_c, n_w, 6, n_s))
+    out = np.empty((int(base[-1]), n_s, 3), dtype=np.complex128)
+    sines = np.ascontiguousarray(sines, dtype=float)
+    per_n = max(1, int(base[-1]) // max(1, n_w)) * n_s * 3 * py.shape[0] + n_c * py.shape[0] * n_s
+    step = max(1, SHARED_CHUNK_WORK // max(1, per_n))
+    for lo in range(0, n_w, step):  # frequencies in chunks: Ctrl-C is taken between two compiled calls
+        with compiled_section():
+            _shared_kernel(k, sines, py, nrm, lnz, el, g1, g2, pot_re, pot_im, start, pair_i, lo,
+                           min(lo + step, n_w), sums, out)
+    return list(sums), [out[base[c]:base[c + 1]] for c in range(n_c)]
+
+
+#: panel operations per compiled call of :func:`shared_excitation` (a few ms)
+SHARED_CHUNK_WORK = 8_000_000
 
 
 #: above this |k y sin b| the reduction of :func:`_cos_sin` loses digits (its 3-part pi/2 is exact
@@ -342,28 +361,54 @@ def _cos_sin_array(x, c, sn):  # pragma: no cover - numba
 
 
 @njit(cache=True)
-def _sine_kernel(k, sin_b, py, f, sums, q):  # pragma: no cover - numba
-    """Fills ``sums`` and ``q`` of :func:`sine_excitation` (the formulas of :func:`_heading_kernel`
-    without the x phase; the sums over the panels in the same order)."""
+def _shared_kernel(k, sines, py, nrm, lnz, el, g1, g2, pot_re, pot_im, start, pair_i, n_lo, n_hi, sums,
+                   out):  # pragma: no cover - numba
+    """Fills ``sums`` (n_c, n, 6, n_s) and ``out`` of :func:`shared_excitation` for the wave frequencies
+    ``n_lo <= n < n_hi``: per frequency and sin b the weights q (the formulas of
+    :func:`_heading_kernel` without the x phase) and the panel sums, then the Haskind sums of that
+    frequency's pairs ``start[c, n] <= kk < start[c, n + 1]``. The innermost loops run over the
+    stations (independent sums, each over the panels in their order: SIMD lanes, no reassociation)."""
     n_q, n_s = py.shape
-    for n in range(k.size):
-        t = k[n] * sin_b
-        for c6 in range(6):
-            for s in range(n_s):
-                sums[n, c6, s] = 0.0
-        for j in range(n_q):
-            for s in range(n_s):
-                c, sn = _cos_sin(t * py[j, s])
-                e_sway = f[n, 0, j, s]
-                e_heave = f[n, 1, j, s]
-                sums[n, 0, s] += e_sway * sn
-                sums[n, 1, s] += e_heave * c
-                sums[n, 2, s] += f[n, 2, j, s] * sn
-                sums[n, 3, s] += f[n, 3, j, s] * c
-                sums[n, 4, s] += f[n, 4, j, s] * c
-                sums[n, 5, s] += f[n, 5, j, s] * sn
-                q[n, 0, j, s] = 2.0 * (e_heave * sn + sin_b * (e_sway * c))
-                q[n, 1, j, s] = 2.0 * (e_heave * c - sin_b * (e_sway * sn))
+    n_c = sines.size
+    q = np.empty((2, n_q, n_s))
+    acc_re = np.empty(n_s)
+    acc_im = np.empty(n_s)
+    for n in range(n_lo, n_hi):
+        kn = k[n]
+        for c in range(n_c):
+            sin_b = sines[c]
+            t = kn * sin_b
+            sm = sums[c, n]
+            sm[:, :] = 0.0
+            for j in range(n_q):
+                for s in range(n_s):
+                    cs, sn = _cos_sin(t * py[j, s])
+                    e = el[n, j, s]
+                    e_sway = e * nrm[0, j, s]
+                    e_heave = e * nrm[1, j, s]
+                    a1 = g1[n, j, s] * lnz[j, s]
+                    sm[0, s] += e_sway * sn
+                    sm[1, s] += e_heave * cs
+                    sm[2, s] += e * nrm[2, j, s] * sn
+                    sm[3, s] += a1 * cs
+                    sm[4, s] += g2[n, j, s] * lnz[j, s] * cs
+                    sm[5, s] += a1 * py[j, s] * sn
+                    q[0, j, s] = 2.0 * (e_heave * sn + sin_b * (e_sway * cs))
+                    q[1, j, s] = 2.0 * (e_heave * cs - sin_b * (e_sway * sn))
+            for kk in range(start[c, n], start[c, n + 1]):
+                i = pair_i[kk]
+                for m in range(3):
+                    par = 1 if m == 1 else 0
+                    for s in range(n_s):
+                        acc_re[s] = 0.0
+                        acc_im[s] = 0.0
+                    for j in range(n_q):
+                        for s in range(n_s):
+                            w = q[par, j, s]
+                            acc_re[s] += pot_re[i, m, j, s] * w
+                            acc_im[s] += pot_im[i, m, j, s] * w
+                    for s in range(n_s):
+                        out[kk, s, m] = complex(acc_re[s], acc_im[s])
 
 
 def x_phase(model: StripModel, omega, beta: float, x_ref: float, y_ref: float) -> np.ndarray:
@@ -376,7 +421,7 @@ def x_phase(model: StripModel, omega, beta: float, x_ref: float, y_ref: float) -
 def froude_krylov_from_sums(model: StripModel, omega, beta: float, sums: np.ndarray, phase: np.ndarray,
                             x_ref: float) -> np.ndarray:
     """The Froude-Krylov force (n, 6) in the strip frame of one heading from the panel sums of its
-    sin b (:func:`sine_excitation`) and its x phase (:func:`x_phase`); as
+    sin b (:func:`shared_excitation`) and its x phase (:func:`x_phase`); as
     :func:`striptheory.strip.excitation.froude_krylov` (deep water)."""
     omega = np.asarray(omega, dtype=float)
     k = omega**2 / model.g
@@ -396,68 +441,3 @@ def froude_krylov_from_sums(model: StripModel, omega, beta: float, sums: np.ndar
     fk[:, 4] = -(fz @ wx) - np.sum(dpdx * (2.0 * sums[:, 4]), axis=1)
     fk[:, 5] = fy @ wx + np.sum(dpdx * (2j * sums[:, 5]), axis=1)
     return fk
-
-
-def split_potentials(potential: np.ndarray, fold: int) -> tuple[np.ndarray, np.ndarray]:
-    """Real and imaginary parts (n_grid, 3, n_p - fold, n_s) of the port panels' potentials
-    (n_grid, n_s, 3, n_p), stations last, for :func:`haskind_pairs`."""
-    port = np.asarray(potential)[..., int(fold):]
-    shape = (port.shape[0], 3, port.shape[3], port.shape[1])
-    re, im = np.empty(shape), np.empty(shape)
-    re[...] = port.real.transpose(0, 2, 3, 1)
-    im[...] = port.imag.transpose(0, 2, 3, 1)
-    return re, im
-
-
-def haskind_pairs(potential: tuple[np.ndarray, np.ndarray], q: np.ndarray, pair_n: np.ndarray,
-                  pair_i: np.ndarray) -> np.ndarray:
-    """``P[k, s, m] = sum_p psi[pair_i[k], s, m, p] q[pair_n[k], par(m), p, s]`` (n_pairs, n_s, 3)
-    complex: the folded Haskind sums over the port panels at 2-D grid frequency ``pair_i[k]`` with the
-    real weights ``q`` of :func:`sine_excitation` at wave frequency ``pair_n[k]`` (par(m) = 1 for heave,
-    else 0); ``potential`` from :func:`split_potentials`.
-
-    The sum of :func:`striptheory.strip.excitation.haskind_contraction` at a frequency between two grid
-    points is the same linear interpolation of the sums at both (up to round-off), times the
-    per-station factor ``a`` of :func:`sine_excitation` (conjugated sums for negative encounter
-    frequencies: the weights are real)."""
-    from striptheory.interrupts import compiled_section
-
-    pot_re, pot_im = potential
-    pair_n = np.ascontiguousarray(pair_n, dtype=np.int64)
-    pair_i = np.ascontiguousarray(pair_i, dtype=np.int64)
-    n_s = pot_re.shape[3]
-    out = np.empty((pair_n.size, n_s, 3), dtype=np.complex128)
-    step = max(1, PAIR_CHUNK_WORK // max(1, n_s * 3 * pot_re.shape[2]))
-    for lo in range(0, pair_n.size, step):  # in chunks: Ctrl-C is taken between two compiled calls
-        with compiled_section():
-            _pair_kernel(pot_re, pot_im, q, pair_n[lo:lo + step], pair_i[lo:lo + step], out[lo:lo + step])
-    return out
-
-
-#: real multiply-adds (per part) per compiled call of :func:`haskind_pairs` (a few ms)
-PAIR_CHUNK_WORK = 4_000_000
-
-
-@njit(cache=True)
-def _pair_kernel(pot_re, pot_im, q, pair_n, pair_i, out):  # pragma: no cover - numba
-    """The sums of :func:`haskind_pairs`: the innermost loop over the stations (independent sums, in
-    the panels' order each, so that it runs in SIMD lanes without reassociating a sum)."""
-    n_q, n_s = pot_re.shape[2], pot_re.shape[3]
-    acc_re = np.empty((3, n_s))
-    acc_im = np.empty((3, n_s))
-    for kk in range(pair_n.size):
-        n = pair_n[kk]
-        i = pair_i[kk]
-        for m in range(3):
-            par = 1 if m == 1 else 0
-            for s in range(n_s):
-                acc_re[m, s] = 0.0
-                acc_im[m, s] = 0.0
-            for j in range(n_q):
-                for s in range(n_s):
-                    w = q[n, par, j, s]
-                    acc_re[m, s] += pot_re[i, m, j, s] * w
-                    acc_im[m, s] += pot_im[i, m, j, s] * w
-        for s in range(n_s):
-            for m in range(3):
-                out[kk, s, m] = complex(acc_re[m, s], acc_im[m, s])
