@@ -1,10 +1,12 @@
 """The fast paths of the strip integration equal the plain per-case formulation to round-off.
 
-``strip_coefficients`` shares work between speeds and headings (the incident wave's d phi0/dn once per
-heading, exp(i k y sin b) for b and pi - b, the surge pair once per distinct encounter frequency, the
-radiation of all headings of a speed in one call) and folds the Haskind sums of mirror-image panels onto
-the port half. Here the plain loop over (U, beta), written with the unfolded public functions as the
-code was before those changes, and the Kramers-Kronig sum written out with numpy, are the references.
+``strip_coefficients`` shares work between speeds and headings (the panel sums and the folded normal
+velocity once per sin b, the Haskind sums once per (wave frequency, 2-D grid frequency) pair, the surge
+pair once per distinct encounter frequency, the radiation from impedance operators on the 2-D grid) and
+folds the Haskind sums of mirror-image panels onto the port half. Here the plain loop over (U, beta),
+written with the unfolded public functions and the radiation impedance written out from the moments
+as the code was before those changes, and the Kramers-Kronig sum written out with numpy, are the
+references.
 """
 
 from __future__ import annotations
@@ -26,7 +28,7 @@ from striptheory.strip.excitation import (
     incident_wave,
     mirror_parity,
 )
-from striptheory.strip.radiation import radiation_impedance, radiation_moments
+from striptheory.strip.radiation import radiation_impedance, radiation_moments, strip_operators
 from striptheory.strip.restoring import rigid_transform, section_hydrostatics
 from striptheory.strip.surge import _kk_prepare, surge_radiation
 
@@ -40,6 +42,29 @@ def model():
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         return build_strip_model(hull, float(hull.design_draught), grid)
+
+
+def _impedance(model, mom, omega_e, u, floor):
+    """The strip-frame impedance term by term from the moments interpolated at |omega_e| (the
+    formulation of :mod:`striptheory.strip.radiation`'s docstring, without its grid operators)."""
+    w = np.maximum(np.abs(omega_e), floor)
+    i, t = model.interpolation(w)
+    i1 = np.minimum(i + 1, model.omega.size - 1)
+
+    def at(v):
+        return v[i] * (1.0 - t)[:, None, None] + v[i1] * t[:, None, None]
+    i0, i1_, i2, j0, j1 = (at(v) for v in (mom.i0, mom.i1, mom.i2, mom.j0, mom.j1))
+    d0, d1, e = strip_operators()
+    s_dd = d0.T @ i0 @ d0 + d0.T @ i1_ @ d1 + d1.T @ i1_ @ d0 + d1.T @ i2 @ d1
+    s_de = (d0.T @ i0 + d1.T @ i1_) @ e
+    t_ed = e.T @ (j0 @ d0 + j1 @ d1)
+    t_ee = e.T @ j0 @ e
+    wc = w[:, None, None]
+    z = wc**2 * s_dd + 1j * wc * u * (s_de - t_ed) + u**2 * t_ee
+    if model.transom and u != 0.0:
+        d_a = d0 + mom.x_aft * d1
+        z = z - u * (d_a.T @ at(mom.hbar_aft) @ (-1j * wc * d_a + u * e))
+    return z, w
 
 
 def _plain(model, omega, betas, speeds, ref, floor):
@@ -57,7 +82,7 @@ def _plain(model, omega, betas, speeds, ref, floor):
         fk_s = froude_krylov(model, omega, b, ref[0], ref[1], wave=wave)
         for iu, u in enumerate(speeds):
             w_e = omega - k * u * np.cos(b)
-            z, w = radiation_impedance(model, moments, w_e, u, floor)
+            z, w = _impedance(model, moments, w_e, u, floor)
             z[:, 0, 0] += w**2 * surge.added_mass_at(w) + 1j * w * surge.damping_at(w)
             z = t.T @ z @ t
             am[iu, ib], bd[iu, ib] = z.real / w[:, None, None] ** 2, z.imag / w[:, None, None]
@@ -150,3 +175,72 @@ def test_heading_kernel_equals_the_numpy_incident_wave(model, beta):
             assert dphi.shape == dphi_ref.shape
             assert np.allclose(fk, fk_ref, rtol=0, atol=1e-12 * np.max(np.abs(fk_ref)))
             assert np.allclose(dphi, dphi_ref, rtol=0, atol=1e-12 * np.max(np.abs(dphi_ref)))
+
+
+def test_radiation_impedance_equals_the_moments_written_out(model):
+    """:func:`radiation_impedance` (grid operators, one interpolation) against the term-by-term form,
+    with the transom terms and a negative speed (Timman-Newman), below and inside the grid."""
+    from dataclasses import replace
+
+    mom_model = replace(model, transom=True)
+    mom = radiation_moments(mom_model, 1.3, "gb")
+    w_e = np.array([0.1, -0.7, 2.3, 5.0, 13.9, 30.0])
+    for u in (0.0, 0.8, -1.1):
+        z, w = radiation_impedance(mom_model, mom, w_e, u, omega_floor=0.3)
+        z_ref, w_ref = _impedance(mom_model, mom, w_e, u, 0.3)
+        assert np.array_equal(w, w_ref)
+        assert np.max(np.abs(z - z_ref)) <= 1e-13 * np.max(np.abs(z_ref))
+
+
+@pytest.mark.parametrize("speed_terms", ["stf", "gb"])
+def test_shared_sine_path_equals_the_heading_path(model, speed_terms):
+    """The excitation shared by sin b (panel sums, folded weights and Haskind pair sums once per sin b,
+    compiled cos/sin) against the heading-by-heading path (the library's cos/sin, one Haskind
+    contraction per case), with the transom terms, GB, negative encounter frequencies and a phase
+    reference off the centre plane."""
+    from dataclasses import replace
+
+    from striptheory.strip import assembly
+
+    m = replace(model, transom=True)
+    omega = np.linspace(0.5, 12.0, 19)
+    betas = np.radians([0.0, 30.0, 90.0, 150.0, 180.0, 250.0])
+    speeds = np.array([0.0, 0.9, 1.6])
+    ref = np.array([1.2, 0.04, 0.0])
+    t = rigid_transform([ref[0], 0.0, 0.0], ref)
+    k = omega**2 / m.g
+    we = omega[None, None] - k[None, None] * speeds[:, None, None] * np.cos(betas)[None, :, None]
+    floor = float(m.omega[0])
+    weff = np.maximum(np.abs(we), floor)
+    assert np.any(we < 0)
+    parity = mirror_parity(m)
+    fraction = assembly.damping_fraction(m) if speed_terms == "gb" else None
+    shape = we.shape + (6,)
+    out = {}
+    for name in ("sine", "heading"):
+        fk, fd = np.empty(shape, complex), np.empty(shape, complex)
+        if name == "sine":
+            assembly._excitation_by_sine(m, omega, betas, speeds, we, weff, ref[0], ref[1], t, parity,
+                                         speed_terms, fraction, 0.05, fk, fd, None)
+        else:
+            assembly._excitation_by_heading(m, omega, betas, speeds, we, ref[0], ref[1], t, parity,
+                                            speed_terms, fraction, 0.05, floor, np.inf, fk, fd, None)
+        out[name] = fk, fd
+    for ours, ref_ in zip(out["sine"], out["heading"], strict=True):
+        assert np.max(np.abs(ours - ref_)) <= 1e-12 * np.max(np.abs(ref_))
+
+
+def test_compiled_cos_sin_equals_numpy():
+    """The SIMD-friendly cos/sin of the shared excitation against numpy's, near the quadrant
+    boundaries and up to the largest argument it is used for."""
+    from striptheory.strip.excitation_fast import COS_SIN_MAX_ARGUMENT, cos_sin
+
+    rng = np.random.default_rng(7)
+    quarter = np.pi / 2 * np.arange(-40, 41)
+    x = np.concatenate([rng.uniform(-4.0, 4.0, 4000), rng.uniform(-300.0, 300.0, 4000),
+                        rng.uniform(-COS_SIN_MAX_ARGUMENT, COS_SIN_MAX_ARGUMENT, 4000),
+                        quarter, np.nextafter(quarter, np.inf), np.nextafter(quarter, -np.inf),
+                        [0.0, -0.0, 1e-300, np.pi / 4, -np.pi / 4]])
+    c, s = cos_sin(x)
+    assert np.max(np.abs(c - np.cos(x))) <= 1e-15
+    assert np.max(np.abs(s - np.sin(x))) <= 1e-15

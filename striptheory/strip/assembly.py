@@ -204,7 +204,7 @@ def _excitation_by_heading(model, omega, betas, speeds, we, x_ref, y_ref, t, par
 
 
 #: the factor of the folded incident normal velocity per mode (sway, heave, roll):
-#: :func:`striptheory.strip.excitation_fast.sine_excitation`
+#: :func:`striptheory.strip.excitation_fast.shared_excitation`
 _FOLD_FACTOR = np.array([1j, 1.0, 1j])
 
 
