@@ -41,7 +41,7 @@ from striptheory.loading import (
 )
 from striptheory.motions import equivalent_quadratic_damping, solve_rao, solve_rao_with_roll_damping
 from striptheory.sections.base import SectionContour, SectionHydrodynamics
-from striptheory.strip.assembly import strip_coefficients
+from striptheory.strip.assembly import StripCoefficients, strip_coefficients
 from striptheory.strip.model import StripModel
 from striptheory.strip.radiation import (
     infinite_frequency_added_mass,
@@ -747,10 +747,20 @@ def compute_rao(hull, loading=None, omega=None, wave_direction=None, forward_spe
         "loading": {k2: (v.tolist() if isinstance(v, np.ndarray) else v)
                     for k2, v in cond.loading.attributes().items()},
     }
-    ds = build_dataset(coeffs, rao, m_mat, c_mat, np.asarray(b44, dtype=float) * np.ones(w_solve.shape),
-                       rho=model.rho, g=g, attrs=attrs, water_depth=water_depth)
+    b44 = np.asarray(b44, dtype=float) * np.ones(w_solve.shape)
     order = _given_order(omega_in, omega)
-    return ds if order is None else ds.isel(omega=order)  # the frequencies in the order given
+    if order is not None:  # the frequencies in the order given (the arrays, cheaper than Dataset.isel)
+        coeffs, rao, b44 = _take_frequencies(coeffs, order), rao[:, :, order], b44[:, :, order]
+    return build_dataset(coeffs, rao, m_mat, c_mat, b44, rho=model.rho, g=g, attrs=attrs,
+                         water_depth=water_depth)
+
+
+def _take_frequencies(coeffs: StripCoefficients, order: np.ndarray) -> StripCoefficients:
+    """``coeffs`` at the wave frequencies ``coeffs.omega[order]`` (the omega axis of every array)."""
+    return replace(coeffs, omega=coeffs.omega[order],
+                   **{name: getattr(coeffs, name)[:, :, order]
+                      for name in ("encounter_omega", "omega_effective", "added_mass", "radiation_damping",
+                                   "froude_krylov", "diffraction")})
 
 
 SURGE_ZERO_FREQUENCY = ("panel", "lamb")

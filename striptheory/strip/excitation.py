@@ -81,15 +81,21 @@ def depth_factors(model: StripModel, k: np.ndarray):
 
 
 def panel_depth_factors(panel_z: np.ndarray, k: np.ndarray):
-    """:func:`depth_factors` of panels at depths ``panel_z`` (n_s, n_p) [m, <= 0]."""
+    """:func:`depth_factors` of panels at depths ``panel_z`` (any 2-D shape) [m, <= 0]: the closed
+    forms everywhere, their Taylor series where |k z| < 1e-4 (only those entries recomputed)."""
     kc = k[:, None, None]
     z = np.asarray(panel_z)[None]
     kz = kc * z
     exp_kz = np.exp(kz)
-    small = np.abs(kz) < 1e-4
     ks = np.where(kc > 0, kc, 1.0)
-    g1 = np.where(small, z + 0.5 * kc * z**2, np.expm1(kz) / ks)
-    g2 = np.where(small, 0.5 * z**2 + kc * z**3 / 3.0, (z * exp_kz - g1) / ks)
+    g1 = np.expm1(kz) / ks
+    g2 = (z * exp_kz - g1) / ks
+    small = np.abs(kz) < 1e-4
+    if np.any(small):
+        zs = np.broadcast_to(z, kz.shape)[small]
+        ksmall = np.broadcast_to(kc, kz.shape)[small]
+        g1[small] = zs + 0.5 * ksmall * zs**2
+        g2[small] = 0.5 * zs**2 + ksmall * zs**3 / 3.0
     return exp_kz, (g1, g2)
 
 

@@ -67,12 +67,16 @@ def mirror_potentials(potential: np.ndarray, h: int) -> bool:
     frequency, station, mode and port panel p (``s_m``: -1, 1, -1 for sway, heave, roll), i.e. the
     potentials have the parities :func:`striptheory.strip.excitation.mirror_parity` checks.
 
-    In numpy (~2 ms once per run, ~1.5 ms more than a compiled loop, which would cost its compilation
-    and a cache load, ~4 ms, in every process)."""
+    In numpy (~1-2 ms once per run; a compiled loop would cost its compilation and a cache load, ~4 ms,
+    in every process)."""
     pot = np.asarray(potential, dtype=np.complex128)
     h = int(h)
-    sign = np.array([-1.0, 1.0, -1.0])[:, None]
-    return bool(np.array_equal(pot[..., h:], sign * pot[..., h - 1::-1][..., :pot.shape[-1] - h]))
+    n = pot.shape[-1] - h
+    port, mirror = pot[..., h:], pot[..., h - 1::-1][..., :n]
+    # mode by mode, the odd ones as port + mirror == 0: for finite values exactly port == -mirror (a
+    # nonzero exact sum never rounds to 0); NaN, or inf against -inf, give NaN: not mirror potentials
+    return bool(np.array_equal(port[..., 1, :], mirror[..., 1, :])
+                and not any(np.any(port[..., m, :] + mirror[..., m, :]) for m in (0, 2)))
 
 
 def trig_table(model: StripModel, omega, beta: float, fold: int = 0) -> tuple[np.ndarray, np.ndarray]:
