@@ -415,6 +415,82 @@ def _shared_kernel(k, sines, py, nrm, lnz, el, g1, g2, pot_re, pot_im, start, pa
                         out[kk, s, m] = complex(acc_re[s], acc_im[s])
 
 
+def station_sums(pairs: np.ndarray, k0: np.ndarray, k1: np.ndarray, t: np.ndarray, negative: np.ndarray,
+                 a: np.ndarray, weights: np.ndarray, weights_x: np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The station sums of the sectional Haskind integrals of one heading, all cases (speeds) at once.
+
+    With ``g[c, s, m] = -f_m a[n, s] R[c, s, m]``, ``R = (1 - t) P[k0] + t P[k1]`` (conjugated where
+    ``negative``), ``f = (1j, 1, 1j)``: the sectional integrals ``g_s`` of
+    :func:`striptheory.strip.excitation.diffraction` (n = the case's wave frequency, the last axis of
+    ``k0``), returns ``sum_s weights g`` (..., 3), ``sum_s weights_x g`` (..., 2; sway, heave) and the
+    aftmost station's ``g[:, 0]`` (..., 3) for the transom term, shaped like ``k0`` plus the last axis.
+
+    Parameters
+    ----------
+    pairs : (n_pairs, n_s, 3) from :func:`shared_excitation`; k0, k1 : (n_u, n) pair indices of the
+    lower and upper grid frequency; t : (n_u, n) interpolation weights; negative : (n_u, n) negative
+    encounter frequencies; a : (n, n_s) complex per-station factor; weights, weights_x : (n_s,).
+    """
+    shape = np.shape(k0)
+    flat = int(np.prod(shape))
+    sw = np.empty((flat, 3), dtype=np.complex128)
+    sx = np.empty((flat, 2), dtype=np.complex128)
+    g0 = np.empty((flat, 3), dtype=np.complex128)
+    n_w = shape[-1]
+    _station_kernel(pairs, np.ascontiguousarray(k0, dtype=np.int64).ravel(),
+                    np.ascontiguousarray(k1, dtype=np.int64).ravel(),
+                    np.ascontiguousarray(t, dtype=float).ravel(),
+                    np.ascontiguousarray(negative, dtype=np.bool_).ravel(), n_w,
+                    np.ascontiguousarray(a, dtype=np.complex128), np.ascontiguousarray(weights, dtype=float),
+                    np.ascontiguousarray(weights_x, dtype=float), sw, sx, g0)
+    return sw.reshape(shape + (3,)), sx.reshape(shape + (2,)), g0.reshape(shape + (3,))
+
+
+@njit(cache=True)
+def _station_kernel(pairs, k0, k1, t, negative, n_w, a, w, wx, sw, sx, g0):  # pragma: no cover - numba
+    """The sums of :func:`station_sums`, case by case."""
+    n_s = pairs.shape[1]
+    for c in range(k0.size):
+        n = c % n_w
+        i0 = k0[c]
+        i1 = k1[c]
+        t1 = t[c]
+        t0 = 1.0 - t1
+        neg = negative[c]
+        s0 = 0.0j
+        s1 = 0.0j
+        s2 = 0.0j
+        x0 = 0.0j
+        x1 = 0.0j
+        for s in range(n_s):
+            r0 = t0 * pairs[i0, s, 0] + t1 * pairs[i1, s, 0]
+            r1 = t0 * pairs[i0, s, 1] + t1 * pairs[i1, s, 1]
+            r2 = t0 * pairs[i0, s, 2] + t1 * pairs[i1, s, 2]
+            if neg:
+                r0 = r0.conjugate()
+                r1 = r1.conjugate()
+                r2 = r2.conjugate()
+            f = -a[n, s]
+            v0 = f * (1j * r0)
+            v1 = f * r1
+            v2 = f * (1j * r2)
+            if s == 0:
+                g0[c, 0] = v0
+                g0[c, 1] = v1
+                g0[c, 2] = v2
+            s0 += w[s] * v0
+            s1 += w[s] * v1
+            s2 += w[s] * v2
+            x0 += wx[s] * v0
+            x1 += wx[s] * v1
+        sw[c, 0] = s0
+        sw[c, 1] = s1
+        sw[c, 2] = s2
+        sx[c, 0] = x0
+        sx[c, 1] = x1
+
+
 def x_phase(model: StripModel, omega, beta: float, x_ref: float, y_ref: float) -> np.ndarray:
     """``exp(i k ((x - x_ref) cos b - y_ref sin b))`` (n, n_s), k = omega^2 / g."""
     k = np.asarray(omega, dtype=float) ** 2 / model.g
