@@ -21,7 +21,6 @@ from striptheory.strip.excitation import (
     depth_factors,
     diffraction,
     diffraction_from_haskind,
-    diffraction_from_station_sums,
     froude_krylov,
     incident_normal_velocity,
     mirror_parity,
@@ -31,7 +30,6 @@ from striptheory.strip.excitation_fast import (
     froude_krylov_from_sums,
     heading_excitation,
     shared_excitation,
-    station_sums,
     trig_table,
     x_phase,
 )
@@ -233,8 +231,6 @@ def _excitation_by_sine(model, omega, betas, speeds, we, weff, x_ref, y_ref, t, 
     row = np.arange(n_w) * n_grid
     lo_key = np.where(tt == 1.0, idx1, idx) + row             # a zero weight shares the other point's sum
     hi_key = np.where(tt == 0.0, idx, idx1) + row
-    wx = model.weights * (model.x - x_ref)
-    per_station = speed_terms == "gb" and bool(np.any(speeds != 0.0))
     sines = np.round(np.sin(betas), 14)
     classes = []
     for sin_b in np.unique(sines):
@@ -249,23 +245,17 @@ def _excitation_by_sine(model, omega, betas, speeds, we, weff, x_ref, y_ref, t, 
             phase = x_phase(model, omega, b, x_ref, y_ref)
             fk_strip = froude_krylov_from_sums(model, omega, b, sums, phase, x_ref)
             fk_b = fk_strip @ t
+            factor = -(amp[:, None] * phase)[:, :, None] * _FOLD_FACTOR
             w_e = we[:, ib]                                          # all speeds at once: (n_u, n_w)
-            u_all = np.repeat(speeds, n_w)
+            w1 = tt[:, ib][:, :, None, None]
+            sums_e = (1.0 - w1) * pairs[inverse[0, :, jb]] + w1 * pairs[inverse[1, :, jb]]
             neg = w_e < 0
-            if per_station:  # GB at speed: the sectional integrals at every station
-                factor = -(amp[:, None] * phase)[:, :, None] * _FOLD_FACTOR
-                w1 = tt[:, ib][:, :, None, None]
-                sums_e = (1.0 - w1) * pairs[inverse[0, :, jb]] + w1 * pairs[inverse[1, :, jb]]
-                if np.any(neg):
-                    sums_e[neg] = np.conj(sums_e[neg])
-                fd_strip = diffraction_from_haskind(model, w_e.ravel(), (factor * sums_e).reshape(-1, n_s, 3),
-                                                    u_all, x_ref, idx[:, ib].ravel(), tt[:, ib].ravel(),
-                                                    speed_terms=speed_terms, fraction=fraction)
-            else:  # STF (or U = 0): only the station sums and the aftmost station enter
-                sw, sx, g0 = station_sums(pairs, inverse[0, :, jb], inverse[1, :, jb], tt[:, ib], neg,
-                                          amp[:, None] * phase, model.weights, wx)
-                fd_strip = diffraction_from_station_sums(model, w_e.ravel(), sw.reshape(-1, 3),
-                                                         sx.reshape(-1, 2), g0.reshape(-1, 3), u_all, x_ref)
+            if np.any(neg):
+                sums_e[neg] = np.conj(sums_e[neg])
+            u_all = np.repeat(speeds, n_w)
+            fd_strip = diffraction_from_haskind(model, w_e.ravel(), (factor * sums_e).reshape(-1, n_s, 3),
+                                                u_all, x_ref, idx[:, ib].ravel(), tt[:, ib].ravel(),
+                                                speed_terms=speed_terms, fraction=fraction)
             fd_strip = fd_strip.reshape(speeds.size, n_w, 6)
             # surge diffraction as in _excitation_by_heading
             fd_strip[:, :, 0] = surge_ratio * (w_e / omega) * fk_strip[:, 0]

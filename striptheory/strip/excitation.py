@@ -304,33 +304,6 @@ def diffraction_from_haskind(model: StripModel, omega_e: np.ndarray, g_s: np.nda
     return -model.rho * f_d
 
 
-def diffraction_from_station_sums(model: StripModel, omega_e: np.ndarray, sums_w: np.ndarray,
-                                  sums_x: np.ndarray, aft: np.ndarray, forward_speed,
-                                  x_ref: float) -> np.ndarray:
-    """The STF diffraction force (n, 6) of :func:`diffraction_from_haskind` from the station sums of
-    the sectional Haskind integrals: ``sums_w = sum_s w_s g_s`` (n, 3), ``sums_x = sum_s w_s (x_s -
-    x_ref) g_s`` (n, 2; sway, heave) and the aftmost station's ``g_s`` (n, 3) (the transom term);
-    ``forward_speed`` a scalar or one per case. (GB needs every station: :func:`diffraction_from_haskind`.)"""
-    U = np.asarray(forward_speed, dtype=float)
-    u = U if U.ndim else np.full(omega_e.shape, float(U))
-    iw = 1j * omega_e
-    f = np.empty(omega_e.shape + (6,), dtype=complex)
-    f[:, 0] = 0.0
-    f[:, 1] = iw * sums_w[:, 0]
-    f[:, 2] = iw * sums_w[:, 1]
-    f[:, 3] = iw * sums_w[:, 2]
-    f[:, 4] = -(iw * sums_x[:, 1]) + u * sums_w[:, 1]     # the speed term (sum_s w_s g_s) E
-    f[:, 5] = iw * sums_x[:, 0] - u * sums_w[:, 0]
-    if model.transom and np.any(u != 0.0):
-        xa = model.x[0] - x_ref                           # - U g_A D_A
-        f[:, 1] -= u * aft[:, 0]
-        f[:, 2] -= u * aft[:, 1]
-        f[:, 3] -= u * aft[:, 2]
-        f[:, 4] += u * (xa * aft[:, 1])
-        f[:, 5] -= u * (xa * aft[:, 0])
-    return -model.rho * f
-
-
 @njit(cache=True)
 def _haskind_kernel(potential, idx, t, conj, dphi, out):  # pragma: no cover - numba
     n_grid = potential.shape[0]
