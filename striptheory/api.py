@@ -475,7 +475,12 @@ def roll_damping_model(hull, model: StripModel, condition: Condition, options: R
                   lpp=float(hull.lpp), beam=float(np.max(model.breadth)), draught=condition.draught,
                   block_coefficient=min(cb, 1.0), midship_coefficient=min(cm, 1.0), rho=model.rho, nu=nu,
                   bilge_keels=bk)
-        kw["hull_part"] = ikeda_hull(sections, kw["zg"])  # speed-independent: once for all speeds
+        # speed-independent: once for all speeds, and once per hull, condition and zg (Hull._memoized;
+        # an IkedaHull is immutable: tuples, frozen dataclasses, a read-only array)
+        memo = getattr(hull, "_memoized", None)
+        key = ("ikeda_hull", float(condition.draught), float(condition.trim), kw["zg"])
+        kw["hull_part"] = (memo(key, lambda: ikeda_hull(sections, kw["zg"])) if callable(memo)
+                           else ikeda_hull(sections, kw["zg"]))
 
     table = None
     if kw is not None:
