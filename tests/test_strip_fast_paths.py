@@ -244,3 +244,22 @@ def test_compiled_cos_sin_equals_numpy():
     c, s = cos_sin(x)
     assert np.max(np.abs(c - np.cos(x))) <= 1e-15
     assert np.max(np.abs(s - np.sin(x))) <= 1e-15
+
+
+def test_shared_path_in_frequency_blocks_equals_one_block(model, monkeypatch):
+    """The shared excitation in frequency blocks (bounded memory for the pair sums of large sweeps)
+    against one block; progress counts every (U, beta) pair once."""
+    from striptheory.strip import assembly
+
+    args = (model, np.linspace(0.5, 12.0, 23), np.radians(np.linspace(0.0, 180.0, 7)),
+            np.array([0.0, 0.7, 1.6]), np.array([1.4, 0.05, 0.02]))
+    calls = []
+    one = strip_coefficients(*args, surge_added_mass=A11_ZERO, progress=calls.append)
+    assert sum(calls) == 3 * 7
+    monkeypatch.setattr(assembly, "SHARED_BLOCK_BYTES", 50_000.0)  # a few frequencies a block
+    calls.clear()
+    blocks = strip_coefficients(*args, surge_added_mass=A11_ZERO, progress=calls.append)
+    assert sum(calls) == 3 * 7
+    for name in ("froude_krylov", "diffraction", "added_mass", "radiation_damping"):
+        a, b = getattr(blocks, name), getattr(one, name)
+        assert np.max(np.abs(a - b)) <= 1e-13 * np.max(np.abs(b))

@@ -29,6 +29,7 @@ from striptheory.strip.excitation_fast import (
     COS_SIN_MAX_ARGUMENT,
     froude_krylov_from_sums,
     heading_excitation,
+    port_layout,
     shared_excitation,
     trig_table,
     x_phase,
@@ -237,33 +238,54 @@ def _excitation_by_sine(model, omega, betas, speeds, we, weff, x_ref, y_ref, t, 
         members = np.flatnonzero(sines == sin_b)
         keys, inverse = np.unique(np.stack([lo_key[:, members], hi_key[:, members]]), return_inverse=True)
         classes.append((members, keys, inverse.reshape((2, speeds.size, members.size, n_w))))
-    all_sums, all_pairs = shared_excitation(model, omega, [float(np.sin(betas[m[0]])) for m, _, _ in classes],
-                                            [kc for _, kc, _ in classes], parity)
-    for (members, _, inverse), sums, pairs in zip(classes, all_sums, all_pairs, strict=True):
-        for jb, ib in enumerate(members):
-            b = float(betas[ib])
-            phase = x_phase(model, omega, b, x_ref, y_ref)
-            fk_strip = froude_krylov_from_sums(model, omega, b, sums, phase, x_ref)
-            fk_b = fk_strip @ t
-            factor = -(amp[:, None] * phase)[:, :, None] * _FOLD_FACTOR
-            w_e = we[:, ib]                                          # all speeds at once: (n_u, n_w)
-            w1 = tt[:, ib][:, :, None, None]
-            sums_e = (1.0 - w1) * pairs[inverse[0, :, jb]] + w1 * pairs[inverse[1, :, jb]]
-            neg = w_e < 0
-            if np.any(neg):
-                sums_e[neg] = np.conj(sums_e[neg])
-            u_all = np.repeat(speeds, n_w)
-            fd_strip = diffraction_from_haskind(model, w_e.ravel(), (factor * sums_e).reshape(-1, n_s, 3),
-                                                u_all, x_ref, idx[:, ib].ravel(), tt[:, ib].ravel(),
-                                                speed_terms=speed_terms, fraction=fraction)
-            fd_strip = fd_strip.reshape(speeds.size, n_w, 6)
-            # surge diffraction as in _excitation_by_heading
-            fd_strip[:, :, 0] = surge_ratio * (w_e / omega) * fk_strip[:, 0]
-            fk[:, ib] = fk_b
-            fd[:, ib] = fd_strip @ t
-            if progress is not None:
-                progress(speeds.size)
+    class_sines = [float(np.sin(betas[m[0]])) for m, _, _ in classes]
+    layout = port_layout(model, parity)
+    # wave frequencies in blocks: the pair sums of a block at most SHARED_BLOCK_BYTES
+    per_frequency = (sum(kc.size for _, kc, _ in classes) / n_w * n_s * 3 * 16
+                     + len(classes) * 6 * n_s * 8)
+    block = max(1, int(SHARED_BLOCK_BYTES // max(per_frequency, 1.0)))
+    for lo in range(0, n_w, block):
+        hi = min(lo + block, n_w)
+        part = slice(lo, hi)
+        spans = [np.searchsorted(kc, [lo * n_grid, hi * n_grid]) for _, kc, _ in classes]
+        block_keys = [kc[a:b] - lo * n_grid for (_, kc, _), (a, b) in zip(classes, spans, strict=True)]
+        all_sums, all_pairs = shared_excitation(model, omega[part], class_sines, block_keys, parity, layout)
+        for (members, _, inverse), (first, _), sums, pairs in zip(classes, spans, all_sums, all_pairs,
+                                                                  strict=True):
+            for jb, ib in enumerate(members):
+                _heading_block(model, omega[part], amp[part], float(betas[ib]), speeds, we[:, ib, part],
+                               idx[:, ib, part], tt[:, ib, part], inverse[:, :, jb, part] - first, sums,
+                               pairs, x_ref, y_ref, t, speed_terms, fraction, surge_ratio, fk[:, ib, part],
+                               fd[:, ib, part])
+                if progress is not None and hi == n_w:
+                    progress(speeds.size)
 
+def _heading_block(model, omega, amp, b, speeds, w_e, idx, tt, inverse, sums, pairs, x_ref, y_ref, t,
+                   speed_terms, fraction, surge_ratio, fk, fd) -> None:
+    """Froude-Krylov and diffraction forces of one heading, all speeds, at the wave frequencies of a
+    block (views into the outputs ``fk``, ``fd`` (n_u, n, 6)) from its sin b's panel sums and pair sums
+    (``inverse`` (2, n_u, n): the pairs of the lower and upper grid frequency of each case)."""
+    n_w, n_s = omega.size, model.x.size
+    phase = x_phase(model, omega, b, x_ref, y_ref)
+    fk_strip = froude_krylov_from_sums(model, omega, b, sums, phase, x_ref)
+    factor = -(amp[:, None] * phase)[:, :, None] * _FOLD_FACTOR
+    w1 = tt[:, :, None, None]
+    sums_e = (1.0 - w1) * pairs[inverse[0]] + w1 * pairs[inverse[1]]
+    neg = w_e < 0
+    if np.any(neg):
+        sums_e[neg] = np.conj(sums_e[neg])
+    fd_strip = diffraction_from_haskind(model, w_e.ravel(), (factor * sums_e).reshape(-1, n_s, 3),
+                                        np.repeat(speeds, n_w), x_ref, idx.ravel(), tt.ravel(),
+                                        speed_terms=speed_terms, fraction=fraction)
+    fd_strip = fd_strip.reshape(speeds.size, n_w, 6)
+    # surge diffraction as in _excitation_by_heading
+    fd_strip[:, :, 0] = surge_ratio * (w_e / omega) * fk_strip[:, 0]
+    fk[...] = fk_strip @ t
+    fd[...] = fd_strip @ t
+
+
+#: bytes of the Haskind pair sums held at a time by :func:`_excitation_by_sine` (its frequency blocks)
+SHARED_BLOCK_BYTES = 64e6
 
 #: rows per block of the Kramers-Kronig evaluation (bounds its (rows, quadrature nodes) temporaries)
 SURGE_BLOCK = 512

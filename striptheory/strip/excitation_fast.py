@@ -248,7 +248,23 @@ def _heading_kernel_full(k, omega, sin_b, cos_b, x_rel, y_ref, cos_t, sin_t, exp
 # the potentials, linear in them, so that each (wave frequency, 2-D grid frequency) pair is summed once
 # for every heading and speed that needs it (:func:`striptheory.strip.assembly.strip_coefficients`).
 
-def shared_excitation(model: StripModel, omega, sines, keys, fold: int
+def port_layout(model: StripModel, fold: int) -> tuple:
+    """The port panels of mirror-image sections with the stations last (so that the compiled loops run
+    over contiguous stations), for :func:`shared_excitation`: y, z, length (n_q, n_s), the normals
+    (3, n_q, n_s) and the real and imaginary parts of the potentials (n_grid, 3, n_q, n_s)."""
+    port = slice(int(fold), None)
+    py, pz, plen = (np.ascontiguousarray(a[:, port].T, dtype=float)
+                    for a in (model.panel_y, model.panel_z, model.panel_length))
+    nrm = np.ascontiguousarray(model.panel_normal[:, port].transpose(2, 1, 0), dtype=float)
+    pot = np.asarray(model.potential)[..., port]
+    shape = (pot.shape[0], 3, pot.shape[3], pot.shape[1])
+    pot_re, pot_im = np.empty(shape), np.empty(shape)
+    pot_re[...] = pot.real.transpose(0, 2, 3, 1)
+    pot_im[...] = pot.imag.transpose(0, 2, 3, 1)
+    return py, pz, plen, nrm, pot_re, pot_im
+
+
+def shared_excitation(model: StripModel, omega, sines, keys, fold: int, layout: tuple | None = None
                       ) -> tuple[list[np.ndarray], list[np.ndarray]]:
     """The heading-independent panel sums and the Haskind sums of every sin b, on the port panels of
     mirror-image sections (``fold`` > 0), deep water.
@@ -259,7 +275,8 @@ def shared_excitation(model: StripModel, omega, sines, keys, fold: int
     sines : (n_c,) the distinct sin b;
     keys : per sin b, the sorted (wave frequency, 2-D grid frequency) pairs its headings and speeds
         interpolate from, as ``n * n_grid + i`` (n_grid the model's 2-D grid size);
-    fold : the first port panel (:func:`striptheory.strip.excitation.mirror_parity`).
+    fold : the first port panel (:func:`striptheory.strip.excitation.mirror_parity`);
+    layout : :func:`port_layout` of the model and ``fold`` if already made (None: made here).
 
     Returns
     -------
@@ -285,19 +302,10 @@ def shared_excitation(model: StripModel, omega, sines, keys, fold: int
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
     k = np.ascontiguousarray(omega**2 / model.g)
     n_w, n_grid = omega.size, model.omega.size
-    port = slice(int(fold), None)
-    # the port panels with the stations last, so that the compiled loops run over contiguous stations
-    py, pz, plen = (np.ascontiguousarray(a[:, port].T, dtype=float)
-                    for a in (model.panel_y, model.panel_z, model.panel_length))
-    nrm = np.ascontiguousarray(model.panel_normal[:, port].transpose(2, 1, 0), dtype=float)  # (3, n_q, n_s)
+    py, pz, plen, nrm, pot_re, pot_im = layout if layout is not None else port_layout(model, fold)
     exp_kz, (g1, g2) = panel_depth_factors(pz, k)                      # (n, n_q, n_s)
     el = np.multiply(exp_kz, plen, out=exp_kz)
     lnz = plen * nrm[1]
-    pot = np.asarray(model.potential)[..., port]
-    shape = (pot.shape[0], 3, pot.shape[3], pot.shape[1])
-    pot_re, pot_im = np.empty(shape), np.empty(shape)
-    pot_re[...] = pot.real.transpose(0, 2, 3, 1)
-    pot_im[...] = pot.imag.transpose(0, 2, 3, 1)
     n_c, n_s = len(keys), py.shape[1]
     counts = np.array([kc.size for kc in keys], dtype=np.int64)
     base = np.concatenate([[0], np.cumsum(counts)])
