@@ -285,6 +285,8 @@ def diffraction_from_haskind(model: StripModel, omega_e: np.ndarray, g_s: np.nda
     d0, d1, e = strip_operators()
     U = np.asarray(forward_speed, dtype=float)       # a scalar, or one speed per case
     u_c = U[:, None] if U.ndim else U
+    if not (speed_terms == "gb" and np.any(U != 0.0)):  # STF: the station sums are all it needs
+        return _force_from_station_sums(model, omega_e, g_s, U, x_ref)
     f_d = _global(model, 1j * omega_e[:, None, None] * g_s, x_ref)
     if np.any(U != 0.0):  # (a zero speed adds exact zeros)
         f_d = f_d + u_c * (np.einsum("s,nsm->nm", model.weights, g_s) @ e)  # (sum_s w_s g_s) E
@@ -302,6 +304,34 @@ def diffraction_from_haskind(model: StripModel, omega_e: np.ndarray, g_s: np.nda
                 corr = corr - np.einsum("nm,mj->nj", rg[:, 0], d0 + (model.x[0] - x_ref) * d1)
             f_d = f_d - u_c * corr
     return -model.rho * f_d
+
+
+def _force_from_station_sums(model: StripModel, omega_e: np.ndarray, g_s: np.ndarray, U: np.ndarray,
+                             x_ref: float) -> np.ndarray:
+    """The STF part of :func:`diffraction_from_haskind` from the station sums ``sum_s w_s g_s`` and
+    ``sum_s w_s (x_s - x_ref) g_s`` (one product over the stations) and the aftmost station (transom):
+    ``-rho [integral((i omega_e D + U E)^T g dx) - U D_A^T g_A]``, D = D0 + x D1, E = -D1."""
+    w2 = np.stack([model.weights, model.weights * (model.x - x_ref)], axis=1)   # (n_s, 2)
+    sums = np.swapaxes(g_s, 1, 2) @ w2                                          # (n, 3, 2)
+    sw, sx = sums[:, :, 0], sums[:, :, 1]
+    u = U if U.ndim else np.full(omega_e.shape, float(U))
+    iw = 1j * omega_e
+    f = np.empty(omega_e.shape + (6,), dtype=complex)
+    f[:, 0] = 0.0
+    f[:, 1] = iw * sw[:, 0]
+    f[:, 2] = iw * sw[:, 1]
+    f[:, 3] = iw * sw[:, 2]
+    f[:, 4] = -(iw * sx[:, 1]) + u * sw[:, 1]     # the speed term (sum_s w_s g_s) E, E = -D1
+    f[:, 5] = iw * sx[:, 0] - u * sw[:, 0]
+    if model.transom and np.any(u != 0.0):
+        xa = model.x[0] - x_ref                   # - U D_A^T g_A, D_A = D0 + x_A D1
+        g_a = g_s[:, 0]
+        f[:, 1] -= u * g_a[:, 0]
+        f[:, 2] -= u * g_a[:, 1]
+        f[:, 3] -= u * g_a[:, 2]
+        f[:, 4] += u * (xa * g_a[:, 1])
+        f[:, 5] -= u * (xa * g_a[:, 0])
+    return -model.rho * f
 
 
 @njit(cache=True)
