@@ -26,15 +26,15 @@ alternately): fresh-install first-call compilation 15.1 -> 11.1 s (9.9 s in a qu
 kernel 0.17-0.18 s, set-up 0.08-0.09 s); full sweep 0.706 / 0.602 -> 0.681 / 0.648 s; CLI process
 2.99 / 2.60 -> 2.77 / 2.81 s. Targets 0.25 s / 0.5 s / 1.5 s / 10 s.
 
-Measured (issue 19, h19y, 2026-12-24 12:20-12:30, shared machine at load ~3, CPU, best of 3; ``194d911``
+Measured (issue 19, h19y, 2026-12-24 12:20-12:37, shared machine at load ~3, CPU, best of 3; ``194d911``
 and h19y alternately; the strip integration, equations of motion and dataset, docs/strip_theory.md
-"Third pass"): full sweep "strip + equations of motion" 0.227 / 0.225 -> 0.133 / 0.134 s, total
-0.689 / 0.695 -> 0.589 s (2-D 0.46 s; one h19y run 0.871 s with the 2-D part at 0.74 s, the machine);
-PDStrip-sized "the rest" 0.063 / 0.060 -> 0.044 / 0.040 s, warm total 0.383 / 0.362 -> 0.347 s (0.429 s
-once, 2-D 0.35 s); with the strip model memoized (no 2-D work at all): full sweep 0.20-0.29 -> 0.10 s,
-PDStrip-sized 0.041-0.072 -> 0.030-0.033 s. Compilation (``bench_numba_kernels.py compile``, same
-minutes): 10.16 / 9.88 -> 10.04 s. RAOs and every dataset variable equal to ``194d911`` to 8.5e-16 of
-each variable's peak on both cases.
+"Third pass"): full sweep "strip + equations of motion" 0.250 / 0.248 -> 0.117 / 0.117 s, total
+0.738 / 0.723 -> 0.586 / 0.588 s (the 2-D part 0.47 s on the loaded machine); PDStrip-sized "the rest"
+0.059 / 0.062 -> 0.041 / 0.044 s, warm total 0.397 / 0.399 -> 0.357 / 0.385 s (2-D 0.31-0.33 s); with the
+strip model memoized (no 2-D work at all): full sweep 0.20-0.29 -> 0.08-0.10 s, PDStrip-sized
+0.041-0.072 -> 0.030-0.033 s. CLI process (numba cache warm) unchanged, 2.2-2.5 s both. Compilation
+(``bench_numba_kernels.py compile``, same minutes): 10.16 / 9.88 -> 10.04 s. RAOs and every dataset
+variable equal to ``194d911`` to 8.5e-16 of each variable's peak on both cases.
 """
 
 from __future__ import annotations
