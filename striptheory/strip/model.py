@@ -105,22 +105,23 @@ class StripModel:
         hydro = [hydro[i] for i in order]
         omega = np.asarray(hydro[0].omega, dtype=float)
         for hs in hydro:
-            if hs.omega.shape != omega.shape or not np.allclose(hs.omega, omega):
+            if hs.omega.shape != omega.shape or not (hs.omega is omega or np.array_equal(hs.omega, omega)
+                                                     or np.allclose(hs.omega, omega)):
                 raise InputError("strip model: all sections must be solved on the same frequency grid")
         if np.any(np.diff(omega) <= 0) or omega[0] <= 0:
             raise InputError("strip model: the 2-D frequency grid must be positive and increasing")
         n_s, n_w = x.size, omega.size
         n_p = max(hs.panel_y.size for hs in hydro)
-        h = np.empty((n_w, n_s, 3, 3), dtype=complex)
+        # (the same elementwise operations as section by section, on the stacked arrays)
+        h = (np.stack([hs.added_mass for hs in hydro], axis=1)
+             + 1j * np.stack([hs.damping for hs in hydro], axis=1) / omega[:, None, None, None])
         potential = np.zeros((n_w, n_s, 3, n_p), dtype=complex)
         py = np.zeros((n_s, n_p))
         pz = np.zeros((n_s, n_p))
         pl = np.zeros((n_s, n_p))
         pn = np.zeros((n_s, n_p, 3))
-        a_inf = np.empty((n_s, 3, 3))
+        a_inf = np.array([hs.added_mass_inf for hs in hydro], dtype=float).reshape(n_s, 3, 3)
         for i, hs in enumerate(hydro):
-            h[:, i] = hs.added_mass + 1j * hs.damping / omega[:, None, None]
-            a_inf[i] = hs.added_mass_inf
             m = hs.panel_y.size
             potential[:, i, :, :m] = hs.potential
             py[i, :m], pz[i, :m], pl[i, :m] = hs.panel_y, hs.panel_z, hs.panel_length
