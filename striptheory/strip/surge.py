@@ -411,13 +411,14 @@ def _kk_prepare(nu: np.ndarray, b: np.ndarray, ratio_at_zero: float | None):
     return spline, nodes, weights, spline(nodes), float(spline.integrate(0.0, knots[-1]))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _pv_sum(nodes, weights, f_nodes, w, f_w, df_w, near, out):  # pragma: no cover - numba
     """``out[i] = sum_j weights[j] (f_nodes[j] - f_w[i]) / ((nodes[j] - w[i]) (nodes[j] + w[i]))``, the
     divided difference replaced by the derivative ``df_w[i]`` where |nodes[j] - w[i]| < near.
 
     The nodes in the outer loop and the frequencies in the inner one (independent sums, each in the
-    nodes' order), one division per term: the inner loop runs in SIMD lanes."""
+    nodes' order), one division per term, numpy's error model (no zero-division branch: the nodes and
+    the frequencies are > 0, so no denominator vanishes): the inner loop runs in SIMD lanes."""
     for i in range(w.size):
         out[i] = 0.0
     for j in range(nodes.size):
