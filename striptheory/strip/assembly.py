@@ -260,6 +260,7 @@ def _excitation_by_sine(model, omega, betas, speeds, we, weff, x_ref, y_ref, t, 
                 if progress is not None and hi == n_w:
                     progress(speeds.size)
 
+
 def _heading_block(model, omega, amp, b, speeds, w_e, idx, tt, inverse, sums, pairs, x_ref, y_ref, t,
                    speed_terms, fraction, surge_ratio, fk, fd) -> None:
     """Froude-Krylov and diffraction forces of one heading, all speeds, at the wave frequencies of a
@@ -286,6 +287,7 @@ def _heading_block(model, omega, amp, b, speeds, w_e, idx, tt, inverse, sums, pa
 
 #: bytes of the Haskind pair sums held at a time by :func:`_excitation_by_sine` (its frequency blocks)
 SHARED_BLOCK_BYTES = 64e6
+
 
 #: rows per block of the Kramers-Kronig evaluation (bounds its (rows, quadrature nodes) temporaries)
 SURGE_BLOCK = 512
