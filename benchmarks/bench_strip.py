@@ -33,7 +33,8 @@ and h19y alternately; the strip integration, equations of motion and dataset, do
 0.059 / 0.062 -> 0.041 / 0.044 s, warm total 0.397 / 0.399 -> 0.357 / 0.385 s (2-D 0.31-0.33 s); with the
 strip model memoized (no 2-D work at all): full sweep 0.20-0.29 -> 0.08-0.10 s, PDStrip-sized
 0.041-0.072 -> 0.030-0.033 s. CLI process (numba cache warm) unchanged, 2.2-2.5 s both. Compilation
-(``bench_numba_kernels.py compile``, same minutes): 10.16 / 9.88 -> 10.04 s. RAOs and every dataset
+(``bench_numba_kernels.py compile``, same minutes): 10.16 / 9.88 -> 10.04 s (12:42, load ~5: 13.75 ->
+13.21 s). RAOs and every dataset
 variable equal to ``194d911`` to 8.5e-16 of each variable's peak on both cases.
 """
 
