@@ -32,6 +32,17 @@ and h19x alternately): ``split`` over 10 pairs, min / median: ``compute_rao`` 0.
 0.168 / 0.178 s; the 2-D solve without it 0.123 / 0.138 -> 0.097 / 0.111 s; per-section set-up 0.080 /
 0.086 -> 0.063 / 0.070 s); full sweep 0.762 / 0.733 -> 0.679 / 0.721 s (2 pairs); numba compilation
 unchanged (same 26 functions; 14.1 / 13.4 -> 12.5 / 14.6 s on this load).
+
+Measured (issue 19, h19y, 2026-12-24 12:20-12:37, shared machine at load ~3, CPU, best of 3; ``194d911``
+and h19y alternately; the strip integration, equations of motion and dataset, docs/strip_theory.md
+"Third pass"): full sweep "strip + equations of motion" 0.250 / 0.248 -> 0.117 / 0.117 s, total
+0.738 / 0.723 -> 0.586 / 0.588 s (the 2-D part 0.47 s on the loaded machine); PDStrip-sized "the rest"
+0.059 / 0.062 -> 0.041 / 0.044 s, warm total 0.397 / 0.399 -> 0.357 / 0.385 s (2-D 0.31-0.33 s); with the
+strip model memoized (no 2-D work at all): full sweep 0.20-0.29 -> 0.08-0.10 s, PDStrip-sized
+0.041-0.072 -> 0.030-0.033 s. CLI process (numba cache warm) unchanged, 2.2-2.5 s both. Compilation
+(``bench_numba_kernels.py compile``, same minutes): 10.16 / 9.88 -> 10.04 s (12:42, load ~5: 13.75 ->
+13.21 s). RAOs and every dataset
+variable equal to ``194d911`` to 8.5e-16 of each variable's peak on both cases.
 """
 
 from __future__ import annotations

@@ -20,15 +20,25 @@ from striptheory.strip.excitation import (
     damping_fraction,
     depth_factors,
     diffraction,
+    diffraction_from_haskind,
     froude_krylov,
     incident_normal_velocity,
     mirror_parity,
 )
-from striptheory.strip.excitation_fast import heading_excitation, trig_table
+from striptheory.strip.excitation_fast import (
+    COS_SIN_MAX_ARGUMENT,
+    froude_krylov_from_sums,
+    heading_excitation,
+    port_layout,
+    shared_excitation,
+    trig_table,
+    x_phase,
+)
 from striptheory.strip.model import StripModel
 from striptheory.strip.radiation import (
+    added_mass_damping,
+    impedance_operators,
     infinite_frequency_added_mass,
-    radiation_impedance,
     radiation_moments,
 )
 from striptheory.strip.restoring import rigid_transform, section_hydrostatics
@@ -103,7 +113,6 @@ def strip_coefficients(model: StripModel, omega, wave_direction, forward_speed, 
     moments = radiation_moments(model, x_ref, speed_terms)
     finite = bool(np.isfinite(water_depth))
     if finite:
-        from striptheory.finite_depth import incident_wave as finite_depth_wave
         from striptheory.waves import finite_depth_wave_number
         k = np.asarray(finite_depth_wave_number(omega, water_depth, model.g), dtype=float)
     else:
@@ -115,7 +124,6 @@ def strip_coefficients(model: StripModel, omega, wave_direction, forward_speed, 
     fd = np.empty((n_u, n_b, n_w, 6), dtype=complex)
     we = np.empty((n_u, n_b, n_w))
     weff = np.empty((n_u, n_b, n_w))
-    factors = None if finite else depth_factors(model, k)
     fraction = damping_fraction(model) if speed_terms == "gb" else None
     volume = section_hydrostatics(model)["volume"]
     surge_ratio = surge_added_mass / (model.rho * volume) if volume > 0 else 0.0
@@ -130,13 +138,40 @@ def strip_coefficients(model: StripModel, omega, wave_direction, forward_speed, 
     weff[:] = np.maximum(np.abs(we), floor)
     # the surge pair at every encounter frequency at once (many coincide: all headings at U = 0)
     a11, b11 = _surge_at(surge, weff)
-    for iu, u in enumerate(speeds):  # radiation: all headings of one speed at once
-        z, w_eff = radiation_impedance(model, moments, we[iu].ravel(), u, omega_floor)
-        z[:, 0, 0] += w_eff**2 * a11[iu].ravel() + 1j * w_eff * b11[iu].ravel()
-        z = t.T @ z @ t
-        am[iu] = (z.real / w_eff[:, None, None] ** 2).reshape(n_b, n_w, 6, 6)
-        bd[iu] = (z.imag / w_eff[:, None, None]).reshape(n_b, n_w, 6, 6)
+    # radiation: the impedance operators on the 2-D grid moved to the reference point once, then every
+    # (U, beta, omega) by one interpolation; the surge pair enters as A11, B11 times T^T e1 e1^T T
+    ops = t.T @ impedance_operators(model, moments) @ t
+    surge_dyad = np.outer(t[0], t[0])
+    for iu, u in enumerate(speeds):
+        a_u, b_u, _ = added_mass_damping(model, ops, we[iu].ravel(), u, omega_floor)
+        am[iu] = (a_u + a11[iu].reshape(-1, 1, 1) * surge_dyad).reshape(n_b, n_w, 6, 6)
+        bd[iu] = (b_u + b11[iu].reshape(-1, 1, 1) * surge_dyad).reshape(n_b, n_w, 6, 6)
     parity = mirror_parity(model)
+    shared = (not finite and parity and np.max(k, initial=0.0) * np.max(np.abs(model.panel_y), initial=0.0)
+              <= COS_SIN_MAX_ARGUMENT)
+    if shared:  # deep water, mirror-image panels: the work shared by sin b
+        _excitation_by_sine(model, omega, betas, speeds, we, weff, x_ref, y_ref, t, parity, speed_terms,
+                            fraction, surge_ratio, fk, fd, progress)
+    else:
+        _excitation_by_heading(model, omega, betas, speeds, we, x_ref, y_ref, t, parity, speed_terms,
+                               fraction, surge_ratio, omega_floor, water_depth, fk, fd, progress)
+    a_inf = infinite_frequency_added_mass(moments)
+    a_inf[0, 0] += surge.added_mass_inf
+    a_inf = t.T @ a_inf @ t
+    return StripCoefficients(omega=omega, wave_direction=betas, forward_speed=speeds, encounter_omega=we,
+                             omega_effective=weff, added_mass=am, radiation_damping=bd, froude_krylov=fk,
+                             diffraction=fd, added_mass_inf=a_inf, reference_point=ref)
+
+
+def _excitation_by_heading(model, omega, betas, speeds, we, x_ref, y_ref, t, parity, speed_terms, fraction,
+                           surge_ratio, omega_floor, water_depth, fk, fd, progress) -> None:
+    """Froude-Krylov and diffraction forces heading by heading (finite depth, or panels that are not
+    mirror pairs), into ``fk``, ``fd`` (n_u, n_b, n_w, 6)."""
+    finite = bool(np.isfinite(water_depth))
+    if finite:
+        from striptheory.finite_depth import incident_wave as finite_depth_wave
+    n_b = betas.size
+    factors = None if finite else depth_factors(model, omega**2 / model.g)
     # cos, sin of k y sin b: b and pi - b share them (sin equal to round-off); the headings taken in
     # the order of sin b, so that only one table is kept at a time
     sines = [round(float(np.sin(b)), 14) for b in betas]
@@ -167,12 +202,91 @@ def strip_coefficients(model: StripModel, omega, wave_direction, forward_speed, 
             fd[iu, ib] = fd_strip @ t
             if progress is not None:
                 progress(1)
-    a_inf = infinite_frequency_added_mass(moments)
-    a_inf[0, 0] += surge.added_mass_inf
-    a_inf = t.T @ a_inf @ t
-    return StripCoefficients(omega=omega, wave_direction=betas, forward_speed=speeds, encounter_omega=we,
-                             omega_effective=weff, added_mass=am, radiation_damping=bd, froude_krylov=fk,
-                             diffraction=fd, added_mass_inf=a_inf, reference_point=ref)
+
+
+#: the factor of the folded incident normal velocity per mode (sway, heave, roll):
+#: :func:`striptheory.strip.excitation_fast.shared_excitation`
+_FOLD_FACTOR = np.array([1j, 1.0, 1j])
+
+
+def _excitation_by_sine(model, omega, betas, speeds, we, weff, x_ref, y_ref, t, parity, speed_terms,
+                        fraction, surge_ratio, fk, fd, progress) -> None:
+    """Froude-Krylov and diffraction forces in deep water on mirror-image panels, into ``fk``, ``fd``.
+
+    The headings are taken by sin b (b and pi - b share it): the panel sums and the real weights of
+    the folded normal velocity once per sin b, the Haskind sums once per (wave frequency, 2-D grid
+    frequency) pair that some heading and speed of that sin b interpolates from (at U = 0 both
+    headings and, at 90 deg, every speed share them), all in one compiled pass
+    (:func:`striptheory.strip.excitation_fast.shared_excitation`); then per heading, all speeds at
+    once, the linear interpolation of those sums, the x phase and the strip integration
+    (:func:`striptheory.strip.excitation.diffraction_from_haskind`). Equal to the heading-by-heading
+    formulation up to round-off (tests/test_strip_fast_paths.py).
+    """
+    n_grid = model.omega.size
+    n_w = omega.size
+    n_s = model.x.size
+    k = omega**2 / model.g
+    amp = k * (-1j * model.g / omega)
+    idx, tt = model.interpolation(weff)                       # (n_u, n_b, n_w)
+    idx1 = np.minimum(idx + 1, n_grid - 1)
+    row = np.arange(n_w) * n_grid
+    lo_key = np.where(tt == 1.0, idx1, idx) + row             # a zero weight shares the other point's sum
+    hi_key = np.where(tt == 0.0, idx, idx1) + row
+    sines = np.round(np.sin(betas), 14)
+    classes = []
+    for sin_b in np.unique(sines):
+        members = np.flatnonzero(sines == sin_b)
+        keys, inverse = np.unique(np.stack([lo_key[:, members], hi_key[:, members]]), return_inverse=True)
+        classes.append((members, keys, inverse.reshape((2, speeds.size, members.size, n_w))))
+    class_sines = [float(np.sin(betas[m[0]])) for m, _, _ in classes]
+    layout = port_layout(model, parity)
+    # wave frequencies in blocks: the pair sums of a block at most SHARED_BLOCK_BYTES
+    per_frequency = (sum(kc.size for _, kc, _ in classes) / n_w * n_s * 3 * 16
+                     + len(classes) * 6 * n_s * 8)
+    block = max(1, int(SHARED_BLOCK_BYTES // max(per_frequency, 1.0)))
+    for lo in range(0, n_w, block):
+        hi = min(lo + block, n_w)
+        part = slice(lo, hi)
+        spans = [np.searchsorted(kc, [lo * n_grid, hi * n_grid]) for _, kc, _ in classes]
+        block_keys = [kc[a:b] - lo * n_grid for (_, kc, _), (a, b) in zip(classes, spans, strict=True)]
+        all_sums, all_pairs = shared_excitation(model, omega[part], class_sines, block_keys, parity, layout)
+        for (members, _, inverse), (first, _), sums, pairs in zip(classes, spans, all_sums, all_pairs,
+                                                                  strict=True):
+            for jb, ib in enumerate(members):
+                _heading_block(model, omega[part], amp[part], float(betas[ib]), speeds, we[:, ib, part],
+                               idx[:, ib, part], tt[:, ib, part], inverse[:, :, jb, part] - first, sums,
+                               pairs, x_ref, y_ref, t, speed_terms, fraction, surge_ratio, fk[:, ib, part],
+                               fd[:, ib, part])
+                if progress is not None and hi == n_w:
+                    progress(speeds.size)
+
+
+def _heading_block(model, omega, amp, b, speeds, w_e, idx, tt, inverse, sums, pairs, x_ref, y_ref, t,
+                   speed_terms, fraction, surge_ratio, fk, fd) -> None:
+    """Froude-Krylov and diffraction forces of one heading, all speeds, at the wave frequencies of a
+    block (views into the outputs ``fk``, ``fd`` (n_u, n, 6)) from its sin b's panel sums and pair sums
+    (``inverse`` (2, n_u, n): the pairs of the lower and upper grid frequency of each case)."""
+    n_w, n_s = omega.size, model.x.size
+    phase = x_phase(model, omega, b, x_ref, y_ref)
+    fk_strip = froude_krylov_from_sums(model, omega, b, sums, phase, x_ref)
+    factor = -(amp[:, None] * phase)[:, :, None] * _FOLD_FACTOR
+    w1 = tt[:, :, None, None]
+    sums_e = (1.0 - w1) * pairs[inverse[0]] + w1 * pairs[inverse[1]]
+    neg = w_e < 0
+    if np.any(neg):
+        sums_e[neg] = np.conj(sums_e[neg])
+    fd_strip = diffraction_from_haskind(model, w_e.ravel(), (factor * sums_e).reshape(-1, n_s, 3),
+                                        np.repeat(speeds, n_w), x_ref, idx.ravel(), tt.ravel(),
+                                        speed_terms=speed_terms, fraction=fraction)
+    fd_strip = fd_strip.reshape(speeds.size, n_w, 6)
+    # surge diffraction as in _excitation_by_heading
+    fd_strip[:, :, 0] = surge_ratio * (w_e / omega) * fk_strip[:, 0]
+    fk[...] = fk_strip @ t
+    fd[...] = fd_strip @ t
+
+
+#: bytes of the Haskind pair sums held at a time by :func:`_excitation_by_sine` (its frequency blocks)
+SHARED_BLOCK_BYTES = 64e6
 
 
 #: rows per block of the Kramers-Kronig evaluation (bounds its (rows, quadrature nodes) temporaries)

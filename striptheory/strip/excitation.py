@@ -77,14 +77,25 @@ def depth_factors(model: StripModel, k: np.ndarray):
 
     ``G1 = int_0^z exp(k s) ds = expm1(kz)/k``, ``G2 = int_0^z s exp(k s) ds``.
     """
+    return panel_depth_factors(model.panel_z, k)
+
+
+def panel_depth_factors(panel_z: np.ndarray, k: np.ndarray):
+    """:func:`depth_factors` of panels at depths ``panel_z`` (any 2-D shape) [m, <= 0]: the closed
+    forms everywhere, their Taylor series where |k z| < 1e-4 (only those entries recomputed)."""
     kc = k[:, None, None]
-    z = model.panel_z[None]
+    z = np.asarray(panel_z)[None]
     kz = kc * z
     exp_kz = np.exp(kz)
-    small = np.abs(kz) < 1e-4
     ks = np.where(kc > 0, kc, 1.0)
-    g1 = np.where(small, z + 0.5 * kc * z**2, np.expm1(kz) / ks)
-    g2 = np.where(small, 0.5 * z**2 + kc * z**3 / 3.0, (z * exp_kz - g1) / ks)
+    g1 = np.expm1(kz) / ks
+    g2 = (z * exp_kz - g1) / ks
+    small = np.abs(kz) < 1e-4
+    if np.any(small):
+        zs = np.broadcast_to(z, kz.shape)[small]
+        ksmall = np.broadcast_to(kc, kz.shape)[small]
+        g1[small] = zs + 0.5 * ksmall * zs**2
+        g2[small] = 0.5 * zs**2 + ksmall * zs**3 / 3.0
     return exp_kz, (g1, g2)
 
 
@@ -260,14 +271,28 @@ def diffraction(model: StripModel, omega, omega_e, beta: float, forward_speed: f
     w_eff = np.maximum(np.abs(omega_e), floor)
     i, t = model.interpolation(w_eff)
     g_s = -haskind_contraction(model.potential, i, t, omega_e < 0, dphi, parity=parity)
+    return diffraction_from_haskind(model, omega_e, g_s, forward_speed, x_ref, i, t,
+                                    speed_terms=speed_terms, fraction=fraction)
+
+
+def diffraction_from_haskind(model: StripModel, omega_e: np.ndarray, g_s: np.ndarray, forward_speed: float,
+                             x_ref: float, i: np.ndarray, t: np.ndarray, speed_terms: str = "stf",
+                             fraction: np.ndarray | None = None) -> np.ndarray:
+    """The diffraction force (n, 6) of :func:`diffraction` from the sectional Haskind integrals
+    ``g_s`` (n, n_s, 3) = ``-integral(psi_m d phi0/dn dl)`` at the signed encounter frequencies
+    ``omega_e`` (``i``, ``t``: their grid interval and weight, :meth:`StripModel.interpolation` of
+    ``max(|omega_e|, floor)``; for the GB fraction); ``forward_speed`` a scalar or one per case (n,)."""
     d0, d1, e = strip_operators()
-    U = float(forward_speed)
+    U = np.asarray(forward_speed, dtype=float)       # a scalar, or one speed per case
+    u_c = U[:, None] if U.ndim else U
+    if not (speed_terms == "gb" and np.any(U != 0.0)):  # STF: the station sums are all it needs
+        return _force_from_station_sums(model, omega_e, g_s, U, x_ref)
     f_d = _global(model, 1j * omega_e[:, None, None] * g_s, x_ref)
-    if U != 0.0:
-        f_d = f_d + U * (np.einsum("s,nsm->nm", model.weights, g_s) @ e)  # (sum_s w_s g_s) E
+    if np.any(U != 0.0):  # (a zero speed adds exact zeros)
+        f_d = f_d + u_c * (np.einsum("s,nsm->nm", model.weights, g_s) @ e)  # (sum_s w_s g_s) E
         if model.transom:
             d_a = d0 + (model.x[0] - x_ref) * d1
-            f_d = f_d - U * np.einsum("nm,mj->nj", g_s[:, 0], d_a)
+            f_d = f_d - u_c * np.einsum("nm,mj->nj", g_s[:, 0], d_a)
         if speed_terms == "gb":
             r = fraction if fraction is not None else damping_fraction(model)
             i1 = np.minimum(i + 1, model.omega.size - 1)
@@ -277,8 +302,36 @@ def diffraction(model: StripModel, omega, omega_e, beta: float, forward_speed: f
             corr = np.einsum("s,nsm->nm", model.weights, rg) @ e
             if model.transom:
                 corr = corr - np.einsum("nm,mj->nj", rg[:, 0], d0 + (model.x[0] - x_ref) * d1)
-            f_d = f_d - U * corr
+            f_d = f_d - u_c * corr
     return -model.rho * f_d
+
+
+def _force_from_station_sums(model: StripModel, omega_e: np.ndarray, g_s: np.ndarray, U: np.ndarray,
+                             x_ref: float) -> np.ndarray:
+    """The STF part of :func:`diffraction_from_haskind` from the station sums ``sum_s w_s g_s`` and
+    ``sum_s w_s (x_s - x_ref) g_s`` (one product over the stations) and the aftmost station (transom):
+    ``-rho [integral((i omega_e D + U E)^T g dx) - U D_A^T g_A]``, D = D0 + x D1, E = -D1."""
+    w2 = np.stack([model.weights, model.weights * (model.x - x_ref)], axis=1)   # (n_s, 2)
+    sums = np.swapaxes(g_s, 1, 2) @ w2                                          # (n, 3, 2)
+    sw, sx = sums[:, :, 0], sums[:, :, 1]
+    u = U if U.ndim else np.full(omega_e.shape, float(U))
+    iw = 1j * omega_e
+    f = np.empty(omega_e.shape + (6,), dtype=complex)
+    f[:, 0] = 0.0
+    f[:, 1] = iw * sw[:, 0]
+    f[:, 2] = iw * sw[:, 1]
+    f[:, 3] = iw * sw[:, 2]
+    f[:, 4] = -(iw * sx[:, 1]) + u * sw[:, 1]     # the speed term (sum_s w_s g_s) E, E = -D1
+    f[:, 5] = iw * sx[:, 0] - u * sw[:, 0]
+    if model.transom and np.any(u != 0.0):
+        xa = model.x[0] - x_ref                   # - U D_A^T g_A, D_A = D0 + x_A D1
+        g_a = g_s[:, 0]
+        f[:, 1] -= u * g_a[:, 0]
+        f[:, 2] -= u * g_a[:, 1]
+        f[:, 3] -= u * g_a[:, 2]
+        f[:, 4] += u * (xa * g_a[:, 1])
+        f[:, 5] -= u * (xa * g_a[:, 0])
+    return -model.rho * f
 
 
 @njit(cache=True)

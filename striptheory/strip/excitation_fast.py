@@ -67,12 +67,16 @@ def mirror_potentials(potential: np.ndarray, h: int) -> bool:
     frequency, station, mode and port panel p (``s_m``: -1, 1, -1 for sway, heave, roll), i.e. the
     potentials have the parities :func:`striptheory.strip.excitation.mirror_parity` checks.
 
-    In numpy (~2 ms once per run, ~1.5 ms more than a compiled loop, which would cost its compilation
-    and a cache load, ~4 ms, in every process)."""
+    In numpy (~1-2 ms once per run; a compiled loop would cost its compilation and a cache load, ~4 ms,
+    in every process)."""
     pot = np.asarray(potential, dtype=np.complex128)
     h = int(h)
-    sign = np.array([-1.0, 1.0, -1.0])[:, None]
-    return bool(np.array_equal(pot[..., h:], sign * pot[..., h - 1::-1][..., :pot.shape[-1] - h]))
+    n = pot.shape[-1] - h
+    port, mirror = pot[..., h:], pot[..., h - 1::-1][..., :n]
+    # mode by mode, the odd ones as port + mirror == 0: for finite values exactly port == -mirror (a
+    # nonzero exact sum never rounds to 0); NaN, or inf against -inf, give NaN: not mirror potentials
+    return bool(np.array_equal(port[..., 1, :], mirror[..., 1, :])
+                and not any(np.any(port[..., m, :] + mirror[..., m, :]) for m in (0, 2)))
 
 
 def trig_table(model: StripModel, omega, beta: float, fold: int = 0) -> tuple[np.ndarray, np.ndarray]:
@@ -234,3 +238,218 @@ def _heading_kernel_full(k, omega, sin_b, cos_b, x_rel, y_ref, cos_t, sin_t, exp
         fk[n, 3] = f3
         fk[n, 4] = f4
         fk[n, 5] = f5
+
+
+# ---------------------------------------------------------------------------------- shared by sin b
+# The incident wave on the panels depends on the heading only through exp(i k y sin b) and the x phase
+# exp(i k ((x - x_ref) cos b - y_ref sin b)), which is one complex factor per (frequency, station). On
+# mirror-image panels the y part folds into real sums and real normal-velocity weights, so everything
+# per panel is shared by b and pi - b (the same sin b), and the Haskind sums are real-weighted sums of
+# the potentials, linear in them, so that each (wave frequency, 2-D grid frequency) pair is summed once
+# for every heading and speed that needs it (:func:`striptheory.strip.assembly.strip_coefficients`).
+
+def port_layout(model: StripModel, fold: int) -> tuple:
+    """The port panels of mirror-image sections with the stations last (so that the compiled loops run
+    over contiguous stations), for :func:`shared_excitation`: y, z, length (n_q, n_s), the normals
+    (3, n_q, n_s) and the real and imaginary parts of the potentials (n_grid, 3, n_q, n_s)."""
+    port = slice(int(fold), None)
+    py, pz, plen = (np.ascontiguousarray(a[:, port].T, dtype=float)
+                    for a in (model.panel_y, model.panel_z, model.panel_length))
+    nrm = np.ascontiguousarray(model.panel_normal[:, port].transpose(2, 1, 0), dtype=float)
+    pot = np.asarray(model.potential)[..., port]
+    shape = (pot.shape[0], 3, pot.shape[3], pot.shape[1])
+    pot_re, pot_im = np.empty(shape), np.empty(shape)
+    pot_re[...] = pot.real.transpose(0, 2, 3, 1)
+    pot_im[...] = pot.imag.transpose(0, 2, 3, 1)
+    return py, pz, plen, nrm, pot_re, pot_im
+
+
+def shared_excitation(model: StripModel, omega, sines, keys, fold: int, layout: tuple | None = None
+                      ) -> tuple[list[np.ndarray], list[np.ndarray]]:
+    """The heading-independent panel sums and the Haskind sums of every sin b, on the port panels of
+    mirror-image sections (``fold`` > 0), deep water.
+
+    Parameters
+    ----------
+    model : the strip model; omega : (n,) wave frequencies [rad/s];
+    sines : (n_c,) the distinct sin b;
+    keys : per sin b, the sorted (wave frequency, 2-D grid frequency) pairs its headings and speeds
+        interpolate from, as ``n * n_grid + i`` (n_grid the model's 2-D grid size);
+    fold : the first port panel (:func:`striptheory.strip.excitation.mirror_parity`);
+    layout : :func:`port_layout` of the model and ``fold`` if already made (None: made here).
+
+    Returns
+    -------
+    sums : per sin b, (n, 6, n_s) real: over the port panels, ``sum e l n_y sin``, ``sum e l n_z cos``,
+        ``sum e l n_roll sin``, ``sum G1 l n_z cos``, ``sum G2 l n_z cos``, ``sum G1 l n_z y sin`` with
+        ``e = exp(k z)``, ``cos``, ``sin`` of ``k y sin b``, G1, G2 the depth integrals of
+        :func:`striptheory.strip.excitation.depth_factors` (k = omega^2 / g); a heading's Froude-Krylov
+        force follows with its x phase (:func:`froude_krylov_from_sums`).
+    pairs : per sin b, (n_keys, n_s, 3) complex: ``P = sum_p psi_m(w_i)[s, p] q_par(m)[n, s, p]`` with
+        the real weights of the folded incident normal velocity ``q_0 = 2 e l (n_z sin + sin b n_y cos)``
+        (sway, roll) and ``q_1 = 2 e l (n_z cos - sin b n_y sin)`` (heave): the folded sum of
+        :func:`striptheory.strip.excitation.haskind_contraction` is ``a (1j P_0, P_1, 1j P_2)`` with
+        ``a = k (-i g / omega) exp(i k ((x - x_ref) cos b - y_ref sin b))`` per frequency and station,
+        at a frequency between two grid points the same linear interpolation of the sums at both (up
+        to round-off), and for negative encounter frequencies their conjugate (q is real).
+
+    One compiled pass over the wave frequencies (:func:`_shared_kernel`): the depth factors of a
+    frequency are read once for every sin b, its weights q stay in cache for the Haskind sums.
+    """
+    from striptheory.interrupts import compiled_section
+    from striptheory.strip.excitation import panel_depth_factors
+
+    omega = np.atleast_1d(np.asarray(omega, dtype=float))
+    k = np.ascontiguousarray(omega**2 / model.g)
+    n_w, n_grid = omega.size, model.omega.size
+    py, pz, plen, nrm, pot_re, pot_im = layout if layout is not None else port_layout(model, fold)
+    exp_kz, (g1, g2) = panel_depth_factors(pz, k)                      # (n, n_q, n_s)
+    el = np.multiply(exp_kz, plen, out=exp_kz)
+    lnz = plen * nrm[1]
+    n_c, n_s = len(keys), py.shape[1]
+    counts = np.array([kc.size for kc in keys], dtype=np.int64)
+    base = np.concatenate([[0], np.cumsum(counts)])
+    start = np.empty((n_c, n_w + 1), dtype=np.int64)
+    for c, kc in enumerate(keys):
+        start[c] = base[c] + np.searchsorted(kc // n_grid, np.arange(n_w + 1), side="left")
+    pair_i = np.ascontiguousarray(np.concatenate([kc % n_grid for kc in keys]), dtype=np.int64)
+    sums = np.empty((n_c, n_w, 6, n_s))
+    out = np.empty((int(base[-1]), n_s, 3), dtype=np.complex128)
+    sines = np.ascontiguousarray(sines, dtype=float)
+    per_n = max(1, int(base[-1]) // max(1, n_w)) * n_s * 3 * py.shape[0] + n_c * py.shape[0] * n_s
+    step = max(1, SHARED_CHUNK_WORK // max(1, per_n))
+    for lo in range(0, n_w, step):  # frequencies in chunks: Ctrl-C is taken between two compiled calls
+        with compiled_section():
+            _shared_kernel(k, sines, py, nrm, lnz, el, g1, g2, pot_re, pot_im, start, pair_i, lo,
+                           min(lo + step, n_w), sums, out)
+    return list(sums), [out[base[c]:base[c + 1]] for c in range(n_c)]
+
+
+#: panel operations per compiled call of :func:`shared_excitation` (a few ms)
+SHARED_CHUNK_WORK = 8_000_000
+
+
+#: above this |k y sin b| the reduction of :func:`_cos_sin` loses digits (its 3-part pi/2 is exact
+#: for |n| < 2^20 multiples); :func:`striptheory.strip.assembly.strip_coefficients` then takes the
+#: heading-by-heading path with the library's cos and sin
+COS_SIN_MAX_ARGUMENT = 1.0e5
+
+
+@njit(inline="always")
+def _cos_sin(x):  # pragma: no cover - numba
+    """cos x and sin x to ~2e-16 absolute for |x| <= :data:`COS_SIN_MAX_ARGUMENT`, in straight-line
+    arithmetic that runs in SIMD lanes (the library's cos and sin do not): Cody-Waite reduction by
+    pi/2 with a three-part pi/2, then the minimax polynomials of fdlibm's ``__kernel_sin`` and
+    ``__kernel_cos`` on |r| <= pi/4 (Sun Microsystems' fdlibm coefficients), and the quadrant by
+    selection. Checked against numpy's cos and sin in tests/test_strip_fast_paths.py."""
+    fn = math.floor(x * 6.36619772367581382433e-01 + 0.5)
+    r = ((x - fn * 1.57079632673412561417e+00) - fn * 6.07710050630396597660e-11) \
+        - fn * 2.02226624871116645580e-21
+    z = r * r
+    sr = r + r * z * (-1.66666666666666324348e-01 + z * (8.33333333332248946124e-03 + z * (
+        -1.98412698298579493134e-04 + z * (2.75573137070700676789e-06 + z * (
+            -2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))))
+    cr = 1.0 - 0.5 * z + z * z * (4.16666666666666019037e-02 + z * (-1.38888888888741095749e-03 + z * (
+        2.48015872894767294178e-05 + z * (-2.75573143513906633035e-07 + z * (
+            2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))))
+    quadrant = fn - 4.0 * math.floor(fn * 0.25)  # 0, 1, 2, 3
+    sn = sr if quadrant == 0.0 else (cr if quadrant == 1.0 else (-sr if quadrant == 2.0 else -cr))
+    c = cr if quadrant == 0.0 else (-sr if quadrant == 1.0 else (-cr if quadrant == 2.0 else sr))
+    return c, sn
+
+
+def cos_sin(x) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_cos_sin` of an array (for the tests)."""
+    x = np.ascontiguousarray(x, dtype=float).ravel()
+    c, sn = np.empty_like(x), np.empty_like(x)
+    _cos_sin_array(x, c, sn)
+    return c, sn
+
+
+@njit(cache=True)
+def _cos_sin_array(x, c, sn):  # pragma: no cover - numba
+    for i in range(x.size):
+        c[i], sn[i] = _cos_sin(x[i])
+
+
+@njit(cache=True)
+def _shared_kernel(k, sines, py, nrm, lnz, el, g1, g2, pot_re, pot_im, start, pair_i, n_lo, n_hi, sums,
+                   out):  # pragma: no cover - numba
+    """Fills ``sums`` (n_c, n, 6, n_s) and ``out`` of :func:`shared_excitation` for the wave frequencies
+    ``n_lo <= n < n_hi``: per frequency and sin b the weights q (the formulas of
+    :func:`_heading_kernel` without the x phase) and the panel sums, then the Haskind sums of that
+    frequency's pairs ``start[c, n] <= kk < start[c, n + 1]``. The innermost loops run over the
+    stations (independent sums, each over the panels in their order: SIMD lanes, no reassociation)."""
+    n_q, n_s = py.shape
+    n_c = sines.size
+    q = np.empty((2, n_q, n_s))
+    acc_re = np.empty(n_s)
+    acc_im = np.empty(n_s)
+    for n in range(n_lo, n_hi):
+        kn = k[n]
+        for c in range(n_c):
+            sin_b = sines[c]
+            t = kn * sin_b
+            sm = sums[c, n]
+            sm[:, :] = 0.0
+            for j in range(n_q):
+                for s in range(n_s):
+                    cs, sn = _cos_sin(t * py[j, s])
+                    e = el[n, j, s]
+                    e_sway = e * nrm[0, j, s]
+                    e_heave = e * nrm[1, j, s]
+                    a1 = g1[n, j, s] * lnz[j, s]
+                    sm[0, s] += e_sway * sn
+                    sm[1, s] += e_heave * cs
+                    sm[2, s] += e * nrm[2, j, s] * sn
+                    sm[3, s] += a1 * cs
+                    sm[4, s] += g2[n, j, s] * lnz[j, s] * cs
+                    sm[5, s] += a1 * py[j, s] * sn
+                    q[0, j, s] = 2.0 * (e_heave * sn + sin_b * (e_sway * cs))
+                    q[1, j, s] = 2.0 * (e_heave * cs - sin_b * (e_sway * sn))
+            for kk in range(start[c, n], start[c, n + 1]):
+                i = pair_i[kk]
+                for m in range(3):
+                    par = 1 if m == 1 else 0
+                    for s in range(n_s):
+                        acc_re[s] = 0.0
+                        acc_im[s] = 0.0
+                    for j in range(n_q):
+                        for s in range(n_s):
+                            w = q[par, j, s]
+                            acc_re[s] += pot_re[i, m, j, s] * w
+                            acc_im[s] += pot_im[i, m, j, s] * w
+                    for s in range(n_s):
+                        out[kk, s, m] = complex(acc_re[s], acc_im[s])
+
+
+def x_phase(model: StripModel, omega, beta: float, x_ref: float, y_ref: float) -> np.ndarray:
+    """``exp(i k ((x - x_ref) cos b - y_ref sin b))`` (n, n_s), k = omega^2 / g."""
+    k = np.asarray(omega, dtype=float) ** 2 / model.g
+    pa = k[:, None] * ((model.x - x_ref)[None, :] * math.cos(beta) - y_ref * math.sin(beta))
+    return np.cos(pa) + 1j * np.sin(pa)
+
+
+def froude_krylov_from_sums(model: StripModel, omega, beta: float, sums: np.ndarray, phase: np.ndarray,
+                            x_ref: float) -> np.ndarray:
+    """The Froude-Krylov force (n, 6) in the strip frame of one heading from the panel sums of its
+    sin b (:func:`shared_excitation`) and its x phase (:func:`x_phase`); as
+    :func:`striptheory.strip.excitation.froude_krylov` (deep water)."""
+    omega = np.asarray(omega, dtype=float)
+    k = omega**2 / model.g
+    rg = model.rho * model.g
+    w = model.weights
+    wx = w * (model.x - x_ref)
+    c = -rg * phase
+    fy = c * (2j * sums[:, 0])
+    fz = c * (2.0 * sums[:, 1])
+    fr = c * (2j * sums[:, 2])
+    dpdx = (rg * 1j * math.cos(beta)) * k[:, None] * phase * w[None, :]
+    fk = np.empty((omega.size, 6), dtype=complex)
+    fk[:, 0] = -np.sum(dpdx * (2.0 * sums[:, 3]), axis=1)
+    fk[:, 1] = fy @ w
+    fk[:, 2] = fz @ w
+    fk[:, 3] = fr @ w
+    fk[:, 4] = -(fz @ wx) - np.sum(dpdx * (2.0 * sums[:, 4]), axis=1)
+    fk[:, 5] = fy @ wx + np.sum(dpdx * (2j * sums[:, 5]), axis=1)
+    return fk
