@@ -763,7 +763,9 @@ def simulate(model: CumminsModel | xr.Dataset, waves: WaveComponents, duration: 
         Surge at forward speed (any form): the calm-water resistance derivative dR/dU as a linear surge
         damping (:mod:`~striptheory.timedomain.resistance`, from the dataset's lpp, draught and displaced
         volume) and a filtered speed governor (PD on the low-passed surge position) of period
-        ``SPEED_KEEPING_PERIOD`` (300 s; a float: that period [s]). ``"off"`` or None: neither. Nothing
+        ``SPEED_KEEPING_PERIOD`` (300 s; a float: that period [s]); in regular waves its filter has an
+        exact notch at each component's ``|w_e|`` between 3 and 30 w_n (zero governor force there,
+        :func:`~striptheory.timedomain.autopilot.speed_keeping`). ``"off"`` or None: neither. Nothing
         at U = 0.
 
     start : {None, "steady", "ramp"}
