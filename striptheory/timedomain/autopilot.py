@@ -361,6 +361,10 @@ def exact_notch_frequencies(model, waves, lowest: float = 0.0, max_notches: int 
 
 #: at most this many state-space-stable candidates are put to ``accept`` (the convolution's own check)
 MAX_ACCEPT_TRIES = 6
+#: ... and up to this many for the exact notches while none has been accepted (before falling back to the
+#: band design, which acts at the wave frequencies: the convolution model can refuse several
+#: exact-notch gain sets the state space accepts, by one to four roots)
+MAX_ACCEPT_TRIES_NONE_FOUND = 16
 
 
 def _with_exact_notches(terms, notches, width):
@@ -386,7 +390,8 @@ def design_heading_keeping(model, waves, sigma, yaw_stiffness, added_mass_inf, g
 
     Stable: ``growth(terms) <= 0`` (the eigenvalues of the whole linear system with the controller and
     filter states) and, with ``accept``, ``accept(terms)`` (the convolution model's own root count; at
-    most MAX_ACCEPT_TRIES stable designs are put to it per kind). Returns ``(terms, effect, n_tried)``
+    most MAX_ACCEPT_TRIES stable designs are put to it per kind, up to MAX_ACCEPT_TRIES_NONE_FOUND
+    exact-notch designs while none has passed). Returns ``(terms, effect, n_tried)``
     or ``(None, None, n_tried)`` when no candidate is stable.
     """
     mass = np.asarray(model.inertia, dtype=float) + np.asarray(added_mass_inf, dtype=float)
@@ -422,7 +427,7 @@ def design_heading_keeping(model, waves, sigma, yaw_stiffness, added_mass_inf, g
                         continue
                 break
             if accept is not None:
-                if asked >= MAX_ACCEPT_TRIES:
+                if asked >= (MAX_ACCEPT_TRIES if found else MAX_ACCEPT_TRIES_NONE_FOUND):
                     break
                 asked += 1
                 if not accept(terms):
