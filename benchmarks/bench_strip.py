@@ -43,6 +43,11 @@ strip model memoized (no 2-D work at all): full sweep 0.20-0.29 -> 0.08-0.10 s, 
 (``bench_numba_kernels.py compile``, same minutes): 10.16 / 9.88 -> 10.04 s (12:42, load ~5: 13.75 ->
 13.21 s). RAOs and every dataset
 variable equal to ``194d911`` to 8.5e-16 of each variable's peak on both cases.
+
+Both merged (main, 2026-12-24 13:44, quiet machine, CPU, best of 3): full sweep 0.480 s (2-D 0.384 s,
+strip + equations of motion 0.096 s; target 0.5 s met), PDStrip-sized 0.297 s (2-D 0.267 s; target
+0.25 s), CLI process 1.99 s (target 1.5 s); first-call compilation ~9.9 s (13:40, the other core
+busy; target 10 s). RAOs equal to those of f536e59 to 2.5e-13 of each mode's peak.
 """
 
 from __future__ import annotations
