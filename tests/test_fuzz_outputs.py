@@ -95,12 +95,15 @@ def test_temporary_names_are_recognisable_and_stale_ones_removed(tmp_path):
 
 
 def test_interrupt_inside_a_compiled_section_is_raised_after_it():
+    # the handler the process had (Python's default, or SIG_IGN in a job started in the background by
+    # a shell without job control) is the one restored
+    before = signal.getsignal(signal.SIGINT)
     done = []
     with pytest.raises(KeyboardInterrupt), handle_signals(), compiled_section():
         os.kill(os.getpid(), signal.SIGINT)
         done.append("the section ran to its end")
     assert done
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    assert signal.getsignal(signal.SIGINT) is before
 
 
 @pytest.mark.parametrize("sig, rc, line", [(signal.SIGTERM, 143, "terminated"),
