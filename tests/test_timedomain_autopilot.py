@@ -515,3 +515,30 @@ def test_time_domain_with_the_autopilot_matches_the_bare_hull_raos_in_bow_seas(s
                 failed.append((f, d, amp, phase))
     # with the unfiltered T = 60 s: 11 of 66 failed (roll 2.6 %, yaw 2.6 % / 4.5 deg)
     assert n >= 60 and not failed, failed
+
+
+def test_exact_notch_design_is_kept_when_the_convolution_refuses_the_first_six(s60, fits, monkeypatch):
+    """The convolution's root count refusing the first MAX_ACCEPT_TRIES exact-notch designs (a stand-in
+    saying one right-half-plane root) still leaves an exact-notch design (depth 0, one notch per
+    component's |w_e|), not the band filter that acts at the wave frequencies."""
+    from striptheory.timedomain import autopilot
+
+    ds, model = s60[0.2]
+    waves, _ = _bow_sea_waves(ds, model, BOW)
+    real = sim.convolution_unstable_count
+    calls = []
+
+    def refuse_first(*args, **kwargs):
+        calls.append(1)
+        return (1, 0.0) if len(calls) <= autopilot.MAX_ACCEPT_TRIES else real(*args, **kwargs)
+
+    monkeypatch.setattr(sim, "convolution_unstable_count", refuse_first)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        out = sim.simulate(model, waves, 2.0, TD_DT, radiation="convolution", heading_keeping="filtered",
+                           statespace=fits[0.2])
+    a = out.attrs
+    we = np.unique(np.round(np.abs(model.encounter_frequency(waves.omega, BOW)), 9))
+    assert len(calls) > autopilot.MAX_ACCEPT_TRIES + 1  # refused six, then asked again
+    assert a["heading_keeping_notch_depth"] == 0.0
+    assert np.asarray(a["heading_keeping_notches"]) == pytest.approx(we, rel=1e-6)

@@ -249,8 +249,7 @@ def speed_keeping(surge_mass: float, period: float = SPEED_KEEPING_PERIOD, model
         notches = exact_notch_frequencies(model, waves, lowest=SPEED_NOTCH_LOWEST * wn,
                                           highest=SPEED_NOTCH_HIGHEST * wn) or ()
     return KeepingTerm(0, m * wn**2, 2 * SPEED_KEEPING_DAMPING * m * wn, SPEED_KEEPING_CORNER * wn,
-                       SPEED_KEEPING_ORDER, notches, SPEED_NOTCH_WIDTH if notches else 0.5,
-                       0.0 if notches else AUTOPILOT_NOTCH_DEPTH)
+                       SPEED_KEEPING_ORDER, notches, SPEED_NOTCH_WIDTH, 0.0)
 
 
 def heading_candidates(sigma: float, yaw_inertia: float, yaw_stiffness: float, sway_mass: float,
