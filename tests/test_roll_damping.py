@@ -308,3 +308,17 @@ def test_hull_part_prepared_once_serves_every_speed():
             assert np.array_equal(getattr(inside, name), getattr(given, name))
     with pytest.raises(InputError, match="zg"):
         ikeda_roll_damping(hull, forward_speed=0.0, hull_part=ikeda_hull(hull, -0.5), **kw)
+
+
+def test_factored_friction_is_kato_with_ikedas_speed_correction():
+    """The friction term's split powers against Kato's Cf(Rn), Rn = 3.22 r_f^2 phi_a^2 / (T nu), and
+    B_F = 4/(3 pi) rho S r_f^3 phi_a omega Cf (1 + 4.1 U / (omega L)) written out here."""
+    from striptheory.strip.roll_damping import _friction, kato_friction_coefficient
+
+    area, r_f, rho, nu, lpp, u = 1.9, 0.21, 1025.0, 1.19e-6, 3.0, 0.8
+    omega = np.array([2.0, 4.5, 7.0])[:, None]
+    phi = np.radians([2.0, 10.0, 25.0])[None, :]
+    rn = 3.22 * r_f**2 * phi**2 / ((2 * np.pi / omega) * nu)
+    ref = (4.0 / (3.0 * np.pi) * rho * area * r_f**3 * phi * omega * kato_friction_coefficient(rn)
+           * (1.0 + 4.1 * u / (omega * lpp)))
+    assert _friction(area, r_f, omega, phi, u, lpp, rho, nu) == pytest.approx(ref, rel=1e-12)

@@ -263,3 +263,34 @@ def test_shared_path_in_frequency_blocks_equals_one_block(model, monkeypatch):
     for name in ("froude_krylov", "diffraction", "added_mass", "radiation_damping"):
         a, b = getattr(blocks, name), getattr(one, name)
         assert np.max(np.abs(a - b)) <= 1e-13 * np.max(np.abs(b))
+
+
+@pytest.mark.parametrize("transom", [False, True])
+@pytest.mark.parametrize("speed", [0.0, 1.3, "per case"])
+def test_stf_diffraction_from_station_sums_equals_the_operators_written_out(model, transom, speed):
+    """``diffraction_from_haskind`` (STF, from the station sums) against
+    ``-rho [sum_s w_s D(x_s)^T (i omega_e g_s) + U E^T sum_s w_s g_s - U D_A^T g_A]`` with D = D0 + x D1
+    and E of ``strip_operators`` written out here, random Haskind integrals, with and without a transom."""
+    import dataclasses
+
+    from striptheory.strip.excitation import diffraction_from_haskind
+
+    m = dataclasses.replace(model, transom=transom)
+    rng = np.random.default_rng(7)
+    n, n_s = 9, m.x.size
+    g_s = rng.standard_normal((n, n_s, 3)) + 1j * rng.standard_normal((n, n_s, 3))
+    omega_e = rng.uniform(-2.0, 6.0, n)
+    u = rng.uniform(0.0, 2.0, n) if speed == "per case" else np.full(n, speed)
+    x_ref = 1.2
+    i, t = m.interpolation(np.maximum(np.abs(omega_e), 0.4))
+    got = diffraction_from_haskind(m, omega_e, g_s, u if speed == "per case" else speed, x_ref, i, t)
+    d0, d1, e = strip_operators()
+    xs = m.x - x_ref
+    ref = np.empty((n, 6), dtype=complex)
+    for c in range(n):
+        f = sum(m.weights[s] * (d0 + xs[s] * d1).T @ (1j * omega_e[c] * g_s[c, s]) for s in range(n_s))
+        f = f + u[c] * e.T @ (m.weights @ g_s[c])
+        if transom:
+            f = f - u[c] * (d0 + xs[0] * d1).T @ g_s[c, 0]
+        ref[c] = -m.rho * f
+    assert np.max(np.abs(got - ref)) <= 1e-12 * np.max(np.abs(ref))

@@ -227,20 +227,20 @@ def _port_normals(panels: HalfPanels) -> np.ndarray:
     return np.column_stack([nrm[:, 0], nrm[:, 1], y * nrm[:, 1] - z * nrm[:, 0]])
 
 
+#: sign of the sway, heave and roll normals of a starboard panel against its port mirror image
+_STARBOARD = np.array([-1.0, 1.0, -1.0])
+
+
 def _full_panels(panels: HalfPanels, nrm: np.ndarray, length: np.ndarray):
-    """:meth:`HalfPanels.full` (the same values) from the port normals ``nrm`` (:func:`_port_normals`)
-    and panel lengths already at hand: the starboard panels are the port ones mirrored, their sway and
-    roll normals of opposite sign."""
+    """Full-contour panel data (y, z, length, generalised normals (n_p, 3)), starboard first, from the
+    port normals ``nrm`` (:func:`_port_normals`) and panel lengths already at hand: the starboard panels
+    are the port ones mirrored, their sway and roll normals of opposite sign."""
     y, z = panels.mid_y, panels.mid_z
     ys = np.concatenate([-y[::-1], y])
     zs = np.concatenate([z[::-1], z])
     ls = np.concatenate([length[::-1], length])
     nfull = np.concatenate([nrm[::-1] * _STARBOARD, nrm])
     return ys, zs, ls, nfull
-
-
-#: sign of the sway, heave and roll normals of a starboard panel against its port mirror image
-_STARBOARD = np.array([-1.0, 1.0, -1.0])
 
 
 def _check_omega(omega, name: str) -> np.ndarray:
@@ -550,7 +550,7 @@ def solve_frank(
     phi_port[:, 0] = phi_a[:, :, 0]
     phi_port[:, 1] = phi_s[:, :, 0]
     phi_port[:, 2] = phi_a[:, :, 1]
-    parity = np.array([-1.0, 1.0, -1.0])
+    parity = _STARBOARD
     # a_kj + i b_kj / omega = -rho int phi_j n_k dl = -2 rho sum_port (same parity), 0 otherwise
     coef = -2.0 * rho * np.swapaxes((phi_port * length) @ nrm, 1, 2)  # sum over the port panels p
     same = parity[:, None] == parity[None, :]
@@ -679,7 +679,7 @@ def solve_frank_diffraction(
                                    _lid_from(contour, irregular), curv, kernel)
     phi_p = phs[:, :, 0] + pha[:, :, 0]
     phi_s = phs[:, :, 0] - pha[:, :, 0]
-    parity = np.array([-1.0, 1.0, -1.0])
+    parity = _STARBOARD
     integral = (phi_p * length) @ nrm + (phi_s * length) @ (nrm * parity)
     fd = -1j * om[:, None] * rho * integral
     fk = -((rho * g * e_p * length) @ nrm + (rho * g * e_s * length) @ (nrm * parity))

@@ -86,16 +86,6 @@ class HalfPanels:
         kap[-1] = kap[-2] if self.n > 1 else 0.0
         return 0.25 * (kap[:-1] + kap[1:]) * ln
 
-    def full(self):
-        """Full-contour panel data (y, z, length, generalised normals (n_p, 3)), starboard first."""
-        y, z, ln, nrm = self.mid_y, self.mid_z, self.length, self.normal
-        ys = np.concatenate([-y[::-1], y])
-        zs = np.concatenate([z[::-1], z])
-        ls = np.concatenate([ln[::-1], ln])
-        ny = np.concatenate([-nrm[::-1, 0], nrm[:, 0]])
-        nz = np.concatenate([nrm[::-1, 1], nrm[:, 1]])
-        return ys, zs, ls, np.column_stack([ny, nz, ys * nz - zs * ny])
-
 
 def _diff(a: np.ndarray) -> np.ndarray:
     """``np.diff`` of a 1-D array (the same values, without its Python-level overhead: these run

@@ -223,7 +223,7 @@ def mirror_parity(model: StripModel) -> int:
     Then the Haskind sums over a station's panels fold onto the port half
     (:func:`haskind_contraction`), which halves their cost.
     """
-    from striptheory.strip.excitation_fast import mirror_potentials  # the potentials' check, compiled
+    from striptheory.strip.excitation_fast import mirror_potentials  # the potentials' parity check
 
     n_p = model.panel_y.shape[1]
     if n_p % 2:
