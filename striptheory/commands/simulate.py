@@ -69,7 +69,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--speed-keeping", metavar="T|auto|off",
         help="surge at forward speed (linear model): 'auto' (default) the calm-water resistance derivative "
-        "dR/dU and a filtered speed governor of period 120 s; T [s]: that period; 'off': neither")
+        "dR/dU and a filtered speed governor of period 300 s; T [s]: that period; 'off': neither")
     parser.add_argument(
         "--roll-damping",
         choices=["dataset", "none"],

@@ -22,7 +22,8 @@ depth 0 per distinct ``|w_e|``, ``N_k(s) = (s^2 + w_k^2) / (s^2 + 2 z w_k s + w_
 controller's transfer is exactly zero at every component's frequency (no rudder action at the wave
 frequency, what an adaptive wave-filter autopilot aims at) and the steady wave-frequency response is
 the bare hull's. Irregular seas keep one partial notch at the centre of the encounter band. The speed
-governor (:func:`speed_keeping`) gets the same exact notches in regular waves.
+governor (:func:`speed_keeping`) gets exact notches in regular waves too, at the encounter frequencies
+between SPEED_NOTCH_LOWEST and SPEED_NOTCH_HIGHEST times its w_n (width SPEED_NOTCH_WIDTH).
 """
 
 from __future__ import annotations
@@ -354,8 +355,8 @@ def exact_notch_frequencies(model, waves, lowest: float = 0.0, max_notches: int 
             groups.append([float(w)])
     if not groups or len(groups) > max_notches:
         return None
-    out = tuple(float(np.mean(g)) for g in groups if np.mean(g) <= highest)
-    return out or None
+    means = (float(np.mean(g)) for g in groups)
+    return tuple(m for m in means if m <= highest) or None
 
 
 #: at most this many state-space-stable candidates are put to ``accept`` (the convolution's own check)

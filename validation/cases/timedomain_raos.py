@@ -130,10 +130,11 @@ def own_radiation_grid(model, w, rao, beta):
     when every candidate point lies below the wave grid's lowest frequency (following seas at Fn 0.3,
     where ``w_e <= g / (4 U)``), which would otherwise judge nothing; the condition then gets its own
     radiation grid, ``radiation_grid(w, lowest)``. Conditions with points on the wave grid keep the
-    common grid (their points below it stay dropped): extending them changes the form that runs (the
-    S-175 at Fn 0.3 in quartering seas: with data from 0.152 rad/s the speed coefficients no longer
-    follow the STF terms to 1 %, and the simulation falls back to the single kernel; docs/timedomain.md,
-    h12n)."""
+    common grid (their points below it stay dropped): extending them changed the form that ran under
+    the former STF limit of 1 % (the S-175 at Fn 0.3 in quartering seas: with data from 0.152 rad/s
+    the asymmetry is 1.2-1.9e-2, so the simulation fell back to the single kernel; docs/timedomain.md,
+    h12n); under today's ``simulate.STF_MISMATCH_LIMIT`` (5e-2) it would pass that check, and whether
+    those points can now be judged has not been rerun."""
     we = candidate_encounter(model, w, rao, beta)
     if len(we) and float(we[-1]) < float(np.min(w)):
         return float(we[0])
