@@ -17,12 +17,12 @@ runs), which imports :func:`stretched`, :func:`grid_quads`, :func:`end_cap`, :fu
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.interpolate import PchipInterpolator
-from scipy.optimize import brentq
 
+from striptheory.cubic import pchip_at
 from striptheory.errors import InputError
 
 
@@ -58,15 +58,31 @@ def end_graded(n: int, end_spacing: float) -> np.ndarray:
 
     ``t = (1 + tanh(d (u - 1/2)) / tanh(d/2)) / 2`` for uniform u, d solved for the end spacing; uniform
     where that is already finer than ``end_spacing``.
+
+    The first interval decreases monotonically in d (from 1/n at d -> 0 to 0), so d is found by
+    bisection on [1e-6, 200] down to adjacent floating-point numbers (~60 steps of one ``math.tanh``
+    pair; not ``scipy.optimize.brentq``, whose import would cost the small ``rao`` process, which meshes
+    the double body, ~0.2 s: docs/startup.md).
     """
     u = np.linspace(0.0, 1.0, n + 1)
     if n <= 2 or end_spacing >= 1.0 / n:
         return u  # n = 2: the symmetric grading has no freedom (the midpoint stays at 1/2)
 
     def first(d: float) -> float:
-        return 0.5 * (1.0 + np.tanh(d * (1.0 / n - 0.5)) / np.tanh(0.5 * d)) - end_spacing
+        return 0.5 * (1.0 + math.tanh(d * (1.0 / n - 0.5)) / math.tanh(0.5 * d)) - end_spacing
 
-    d = brentq(first, 1e-6, 200.0)
+    lo, hi = 1e-6, 200.0
+    if not first(lo) > 0.0 > first(hi):
+        raise ValueError(f"end_graded: no grading of {n} intervals has the end spacing {end_spacing:g}")
+    while True:
+        mid = 0.5 * (lo + hi)
+        if mid in (lo, hi):
+            break
+        if first(mid) > 0.0:
+            lo = mid
+        else:
+            hi = mid
+    d = lo if abs(first(lo)) <= abs(first(hi)) else hi
     t = 0.5 * (1.0 + np.tanh(d * (u - 0.5)) / np.tanh(0.5 * d))
     t[0], t[-1] = 0.0, 1.0
     return t
@@ -156,14 +172,12 @@ def loft(xs: np.ndarray, ys: np.ndarray, zs: np.ndarray, nx: int, blend: float =
     ``x_fractions`` (nx + 1,) of the length from the aft end station; the keel line
     is put on y = 0 and the last girth point on z = 0.
     """
-    fy = PchipInterpolator(xs, ys, axis=0)
-    fz = PchipInterpolator(xs, zs, axis=0)
     frac = stretched(nx, blend=blend) if x_fractions is None else np.asarray(x_fractions, dtype=float)
     x = xs[0] + (xs[-1] - xs[0]) * frac
     ng = ys.shape[1] - 1
     X = np.broadcast_to(x[:, None], (nx + 1, ng + 1)).copy()
-    Y = np.clip(fy(x), 0.0, None)
-    Z = np.clip(fz(x), None, 0.0)
+    Y = np.clip(pchip_at(xs, ys, x), 0.0, None)
+    Z = np.clip(pchip_at(xs, zs, x), None, 0.0)
     Y[:, 0] = 0.0
     Z[:, -1] = 0.0
     return X, Y, Z

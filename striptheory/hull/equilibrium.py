@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import root
 
 from striptheory.errors import ConvergenceError, InputError
 
@@ -14,8 +13,13 @@ def solve_equilibrium(hull, mass: float, lcg: float, rho: float | None = None, v
 
     Solves ``rho V(T, t) = mass`` and ``LCB(T, t) = lcg`` (or, with ``vcg`` given, that G lies on the
     normal to the trimmed waterplane through B: ``x_G - x_B = (z_G - z_B) t / Lpp``) with
-    :func:`scipy.optimize.root` ("hybr"), starting from the Jacobian of the waterplane
-    (dV/dT = Awp, dV/dt = Awp (1/2 - LCF/Lpp), and the matching moments about the AP).
+    Newton's method with the Jacobian of the waterplane (dV/dT = Awp, dV/dt = Awp (1/2 - LCF/Lpp), and
+    the matching moments about the AP; exact but for the small change of KB in the ``vcg`` condition)
+    and a step control (:func:`_newton`: the step halved until the residual decreases, and a trial
+    position off the hull counts as no decrease), from the draught the waterplane gives for the mass on
+    even keel. The same floating position as :func:`scipy.optimize.root` ("hybr") to ~1e-10 of the
+    draught (tests/test_hull_equilibrium.py), without importing ``scipy.optimize`` (~0.2 s of a small
+    ``rao`` process, docs/startup.md).
 
     Raises :class:`InputError` for a non-positive mass or non-finite LCG/VCG, and
     :class:`ConvergenceError` if no floating position is found (for example a mass larger than the
@@ -49,7 +53,7 @@ def solve_equilibrium(hull, mass: float, lcg: float, rho: float | None = None, v
         try:
             h = hull.hydrostatics(draught, trim, rho, wetted_surface=False)
         except InputError as exc:
-            raise ConvergenceError(
+            raise _OffHull(
                 f"{hull.origin}: no floating position for mass {mass:g} kg, LCG {lcg:g} m "
                 f"(iteration left the hull at draught {draught:g} m, trim {trim:g} m: {exc})"
             ) from None
@@ -70,12 +74,62 @@ def solve_equilibrium(hull, mass: float, lcg: float, rho: float | None = None, v
         ])
         return f, jac
 
-    sol = root(residual, [t0, 0.0], jac=True, method="hybr", options={"xtol": tol})
-    f, _ = residual(sol.x)
-    if not np.all(np.isfinite(f)) or np.max(np.abs(f)) > 1e-7:  # the residual decides, not the
-        # solver's progress flag (an exact first step reports 'not making good progress')
+    try:
+        x, f, message = _newton(residual, np.array([t0, 0.0]), tol)
+    except _OffHull as exc:  # the starting point itself, or every trial step, left the hull
+        raise ConvergenceError(str(exc)) from None
+    if not np.all(np.isfinite(f)) or np.max(np.abs(f)) > 1e-7:  # the residual decides
         raise ConvergenceError(
             f"{hull.origin}: equilibrium did not converge for mass {mass:g} kg, LCG {lcg:g} m "
-            f"({sol.message}; residual {np.max(np.abs(f)):.2e})"
+            f"({message}; residual {np.max(np.abs(f)):.2e})"
         )
-    return float(sol.x[0]), float(sol.x[1])
+    return float(x[0]), float(x[1])
+
+
+class _OffHull(ConvergenceError):
+    """A trial position at which the hull's hydrostatics are not defined (left the hull)."""
+
+
+def _newton(residual, x0: np.ndarray, tol: float, max_iter: int = 60, min_factor: float = 2.0**-30):
+    """Newton's method for ``residual(x) -> (f, J)`` from ``x0`` with a step control: each Newton step
+    ``-J^-1 f`` is halved (down to ``min_factor``) until ``max |f|`` decreases, a trial point where
+    ``residual`` raises :class:`_OffHull` counting as no decrease. Stops after a step no larger than
+    ``tol (|x| + tol)`` (max norms), or when the residual no longer decreases from a value at round-off
+    (1e-14), or when the step control fails or ``max_iter`` steps are done (the caller checks the residual).
+    Returns ``(x, f, message)``; raises :class:`_OffHull` if ``x0`` is off the hull, or if the step
+    control failed with every trial off the hull."""
+    x = np.asarray(x0, dtype=float)
+    f, jac = residual(x)
+    norm = float(np.max(np.abs(f)))
+    for _ in range(max_iter):
+        if not np.isfinite(norm):
+            return x, f, "the residual is not finite"
+        try:
+            step = np.linalg.solve(jac, -f)
+        except np.linalg.LinAlgError:
+            return x, f, "singular Jacobian"
+        if not np.all(np.isfinite(step)):
+            return x, f, "singular Jacobian"
+        factor, off_hull, accepted = 1.0, None, False
+        while factor >= min_factor:
+            trial = x + factor * step
+            try:
+                f_t, jac_t = residual(trial)
+            except _OffHull as exc:
+                off_hull = exc
+            else:
+                off_hull = None
+                norm_t = float(np.max(np.abs(f_t)))
+                if norm_t < norm or (norm_t <= 1e-14 and norm <= 1e-14):
+                    accepted = True
+                    break
+            factor *= 0.5
+        if not accepted:
+            if off_hull is not None and norm > 1e-14:
+                raise off_hull
+            return x, f, "the step control found no decrease of the residual"
+        small = factor * float(np.max(np.abs(step))) <= tol * (float(np.max(np.abs(x))) + tol)
+        x, f, jac, norm = trial, f_t, jac_t, norm_t
+        if small:
+            return x, f, "converged"
+    return x, f, f"no convergence in {max_iter} Newton steps"

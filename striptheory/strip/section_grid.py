@@ -6,8 +6,8 @@ the strip integration interpolates linearly; at zero speed the wave frequencies 
 low-frequency floor). a(omega), b(omega) and the radiation potentials are smooth functions of
 sqrt(omega) (the irregular frequencies are removed by the lid, blended in smoothly), so each section is
 solved on ``n_solve`` nodes uniform in sqrt(omega) between the grid's end points and carried to the
-grid by a not-a-knot cubic spline in sqrt(omega) (scipy ``CubicSpline``), the potentials with the same
-spline, so that the Haskind diffraction stays consistent with the radiation.
+grid by a not-a-knot cubic spline in sqrt(omega) (:func:`striptheory.cubic.not_a_knot_matrix`), the
+potentials with the same spline, so that the Haskind diffraction stays consistent with the radiation.
 
 Each section is refined on its own (nested, the solved nodes kept): if its estimated spline error
 (:func:`estimated_spline_error`) exceeds ``tol`` times the peak of any added-mass or damping curve
@@ -50,6 +50,8 @@ import dataclasses
 from collections.abc import Callable
 
 import numpy as np
+
+from striptheory.cubic import not_a_knot_matrix
 
 #: 2-D solves per section on the first (coarsest) level (odd: the error estimate uses every other node)
 N_SECTION_SOLVES = 21
@@ -159,12 +161,12 @@ def _splined_all(sections: list, omega: np.ndarray) -> list:
 
 
 def _spline_matrix(nodes: np.ndarray, at: np.ndarray) -> np.ndarray:
-    """(at.size, nodes.size) matrix ``M`` with ``M @ v`` = the not-a-knot cubic spline (scipy
-    ``CubicSpline``) through ``(nodes, v)`` evaluated at ``at``, for any columns ``v``: the spline is
-    linear in the data, so ``M`` is the spline of the identity (built once for all columns)."""
-    from scipy.interpolate import CubicSpline
-
-    return CubicSpline(nodes, np.eye(nodes.size), axis=0)(at)
+    """(at.size, nodes.size) matrix ``M`` with ``M @ v`` = the not-a-knot cubic spline through
+    ``(nodes, v)`` evaluated at ``at``, for any columns ``v``: the spline is linear in the data, so ``M``
+    is the spline of the identity (built once for all columns). Numpy (:mod:`striptheory.cubic`, the
+    same spline as scipy's ``CubicSpline`` to rounding, tests/test_cubic.py): ``scipy.interpolate``'s
+    import would cost a small ``rao`` process ~0.2 s (docs/startup.md)."""
+    return not_a_knot_matrix(nodes, at)
 
 
 def _real_columns(v: np.ndarray) -> np.ndarray:

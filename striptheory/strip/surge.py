@@ -28,6 +28,7 @@ from functools import cached_property
 import numpy as np
 from numba import njit
 
+from striptheory.cubic import not_a_knot_spline
 from striptheory.errors import InputError
 from striptheory.strip.model import StripModel
 from striptheory.strip.restoring import section_hydrostatics
@@ -340,17 +341,17 @@ def surge_wave_damping(model: StripModel, omega, surge_added_mass: float) -> np.
 
 
 def damping_ratio_spline(nu: np.ndarray, damping: np.ndarray, ratio_at_zero: float | None = None):
-    """Cubic spline (scipy CubicSpline, not-a-knot) of ``B(nu) / nu^2`` on ``[0, nu_max]``.
+    """Not-a-knot cubic spline (:func:`striptheory.cubic.not_a_knot_spline`, scipy's ``CubicSpline`` to
+    rounding, without importing ``scipy.interpolate``: docs/startup.md) of ``B(nu) / nu^2`` on
+    ``[0, nu_max]``.
 
     The samples at nu > 0 are used; the value at nu = 0 is ``ratio_at_zero`` (0 when B vanishes faster
     than nu^2, e.g. surge, B ~ nu^7) or, if None, the spline's extrapolation.
     """
-    from scipy.interpolate import CubicSpline
-
     pos = nu > 0
     f_pos = damping[pos] / nu[pos] ** 2
-    f0 = float(CubicSpline(nu[pos], f_pos)(0.0)) if ratio_at_zero is None else float(ratio_at_zero)
-    return CubicSpline(np.concatenate([[0.0], nu[pos]]), np.concatenate([[f0], f_pos]))
+    f0 = float(not_a_knot_spline(nu[pos], f_pos)(0.0)) if ratio_at_zero is None else float(ratio_at_zero)
+    return not_a_knot_spline(np.concatenate([[0.0], nu[pos]]), np.concatenate([[f0], f_pos]))
 
 
 def kramers_kronig_added_mass(nu, damping, omega, added_mass_zero: float,
@@ -408,7 +409,7 @@ def _kk_prepare(nu: np.ndarray, b: np.ndarray, ratio_at_zero: float | None):
     h = np.diff(knots)
     nodes = (knots[:-1, None] + 0.5 * h[:, None] * (x[None, :] + 1.0)).ravel()
     weights = (0.5 * h[:, None] * wt[None, :]).ravel()
-    return spline, nodes, weights, spline(nodes), float(spline.integrate(0.0, knots[-1]))
+    return spline, nodes, weights, spline(nodes), spline.integral()
 
 
 @njit(cache=True, error_model="numpy")
