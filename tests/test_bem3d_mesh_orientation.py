@@ -88,3 +88,22 @@ def test_added_mass_refuses_meshes_too_coarse_to_mean_anything_and_bad_rho():
     coarse = double_body_added_mass(barge, n_x=12, n_girth=6).m11
     fine = double_body_added_mass(barge, n_x=48, n_girth=20).m11
     assert coarse == pytest.approx(fine, rel=0.10)
+
+
+@pytest.mark.parametrize("n, spacing", [(8, 0.02), (32, 0.005), (60, 0.01), (3, 0.2)])
+def test_end_graded_has_the_end_spacing_and_brentqs_grading(n, spacing):
+    """The defining property (first and last intervals = ``spacing``, symmetric, increasing) and the
+    grading parameter scipy.optimize.brentq finds for it (the bisection replaced it: docs/startup.md)."""
+    import numpy as np
+    from scipy.optimize import brentq
+
+    from striptheory.bem3d.mesh import end_graded
+
+    t = end_graded(n, spacing)
+    assert t[1] - t[0] == pytest.approx(spacing, rel=1e-12)
+    assert t[-1] - t[-2] == pytest.approx(spacing, rel=1e-12)
+    assert np.all(np.diff(t) > 0) and np.allclose(t + t[::-1], 1.0, atol=1e-15)
+    d = brentq(lambda d: 0.5 * (1 + np.tanh(d * (1 / n - 0.5)) / np.tanh(0.5 * d)) - spacing, 1e-6, 200.0,
+               xtol=1e-14)
+    u = np.linspace(0.0, 1.0, n + 1)
+    assert np.max(np.abs(t - 0.5 * (1 + np.tanh(d * (u - 0.5)) / np.tanh(0.5 * d)))) < 1e-12

@@ -64,3 +64,48 @@ def test_wigley_iii_equilibrium_at_the_closed_form_displacement(t0):
     draught, trim = hull.equilibrium(hull.rho * volume, L / 2)
     assert draught == pytest.approx(t0, rel=2e-3)  # the section hydrostatics are good to 1e-3 in V
     assert abs(trim) < 1e-3 * t0
+
+
+def _scipy_equilibrium(hull, mass, lcg, vcg=None):
+    """The reference: scipy.optimize.root ("hybr", finite-difference Jacobian: independent of the
+    waterplane Jacobian of the package's Newton) on the conditions written out here."""
+    import numpy as np
+    from scipy.optimize import root
+
+    def f(p):
+        h = hull.hydrostatics(p[0], p[1], hull.rho, wetted_surface=False)
+        x_eff = lcg if vcg is None else lcg - p[1] / hull.lpp * (vcg - h.kb)
+        v = mass / hull.rho
+        return [(h.volume - v) / v, h.volume * (h.lcb - x_eff) / (v * hull.lpp)]
+
+    sol = root(f, [hull.design_draught, 0.0], method="hybr", options={"xtol": 1e-13})
+    assert sol.success and np.max(np.abs(f(sol.x))) < 1e-12
+    return sol.x
+
+
+@pytest.mark.parametrize("name, t_frac, trim_frac, vcg_frac", [
+    ("series60_cb060", 1.0, 0.0, None), ("series60_cb060", 0.8, 0.01, None),
+    ("series60_cb060", 1.15, -0.008, 1.0),
+    ("s175", 0.9, 0.004, None), ("s175", 1.05, -0.006, 0.9), ("wigley:III", 0.7, 0.02, None),
+    ("barge:L=40,B=10,T=3,D=5", 0.6, 0.03, 1.5),
+])
+def test_newton_equilibrium_is_scipys_root(name, t_frac, trim_frac, vcg_frac):
+    """Varied hulls and loadings (draught, trim by the stern or the bow, with and without the VCG
+    condition): the package's Newton lands where scipy.optimize.root does, to 1e-9 m."""
+    from striptheory.hull.equilibrium import solve_equilibrium
+
+    hull = load_hull(name)
+    t0 = t_frac * hull.design_draught
+    hs = hull.hydrostatics(t0, trim_frac * t0)
+    mass, lcg = hs.displacement * 1.01, hs.lcb - 0.002 * hull.lpp  # not exactly the state sampled
+    vcg = None if vcg_frac is None else vcg_frac * hull.design_draught
+    draught, trim = solve_equilibrium(hull, mass, lcg, vcg=vcg)
+    ref = _scipy_equilibrium(hull, mass, lcg, vcg)
+    assert draught == pytest.approx(ref[0], abs=1e-9)
+    assert trim == pytest.approx(ref[1], abs=1e-9)
+
+
+def test_equilibrium_of_more_mass_than_the_hull_carries_names_it():
+    hull = load_hull("barge:L=10,B=2,T=1,D=2")
+    with pytest.raises(ConvergenceError, match="mass 1e\\+06 kg"):
+        hull.equilibrium(1e6, 5.0)

@@ -33,6 +33,9 @@ def test_a_deep_water_frank_rao_loads_no_other_method_and_no_plotting(rao_module
     unused = ["striptheory.sections.frank_depth", "striptheory.sections.green_finite_depth",
               "striptheory.timedomain", "striptheory.manoeuvring", "striptheory.seakeeping",
               "striptheory.plotting", "matplotlib", "trimesh", "capytaine",
-              "dask.distributed", "striptheory.sweep"]
+              "dask.distributed", "striptheory.sweep",
+              # the section-grid and surge splines, the double-body loft and the equilibrium are numpy
+              # (striptheory/cubic.py, hull/equilibrium.py): ~0.2 s of imports (docs/startup.md)
+              "scipy.optimize", "scipy.interpolate"]
     assert [m for m in unused if m in rao_modules] == []
     assert "striptheory.sections.frank_fast" in rao_modules  # it did run the Frank path
