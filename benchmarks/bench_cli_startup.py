@@ -22,7 +22,7 @@ import time
 
 import striptheory.commands
 
-REPEAT = int(sys.argv[1]) if len(sys.argv) > 1 else 5
+REPEAT = int(sys.argv[1]) if len(sys.argv) > 1 and sys.argv[1].isdigit() else 5
 TARGET = 1.0  # s
 
 
@@ -117,8 +117,8 @@ import pandas, xarray
 mark("pandas + xarray")
 import numba
 mark("numba")
-import scipy.interpolate
-mark("scipy.interpolate (with linalg, optimize)")
+import scipy.linalg
+mark("scipy.linalg (numba's target set-up needs it)")
 import netCDF4, shapely
 mark("netCDF4, shapely")
 import striptheory.api, striptheory.cli
@@ -129,6 +129,8 @@ mark("numba target set-up (first cached kernel)")
 assert striptheory.cli.main(sys.argv[2:]) == 0
 mark("the run (work, cache loading, files)")
 marks["dask imported"] = float(sys.modules.get("dask") is not None)
+marks["scipy.optimize/interpolate imported"] = float("scipy.optimize" in sys.modules
+                                                     or "scipy.interpolate" in sys.modules)
 print(json.dumps(marks))
 """
 
@@ -156,8 +158,10 @@ def phase_breakdown(argv: list[str], repeat: int = 3) -> None:
                 for k, v in json.loads(res.stdout.strip().splitlines()[-1]).items():
                     best[k] = min(best.get(k, float("inf")), v)
         dask = "imported" if best.pop("dask imported") else "not imported"
+        sp = "imported" if best.pop("scipy.optimize/interpolate imported") else "not imported"
         name = "dask hidden" if variant == "hide" else "as installed"
-        print(f"rao process phases, CPU best of {repeat} ({name}, dask {dask}): "
+        print(f"rao process phases, CPU best of {repeat} ({name}, dask {dask}, "
+              f"scipy.optimize/interpolate {sp}): "
               + ", ".join(f"{k} {v:.3f} s" for k, v in best.items()) + f"; sum {sum(best.values()):.3f} s")
 
 
@@ -187,5 +191,43 @@ def import_breakdown(argv: list[str]) -> None:
           + " (nested: a package's time includes what it imports)")
 
 
+def compare(specs: list[str], repeat: int = 5) -> None:
+    """CPU (user + system) of the warm PDStrip-sized ``rao`` process for several installs, interleaved,
+    best and median of ``repeat`` rounds after one warming round (numba cache, bytecode, OS file cache;
+    a fresh install compiles its numba cache on that first run). Each spec is ``NAME=PYTHON`` or
+    ``NAME=PYTHON@PYTHONPATH`` (a package tree put first on the path, e.g. a checkout run in the dev
+    venv); the processes run in an empty directory with ``PYTHONPATH`` only as given."""
+    import os
+    import tempfile
+
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import bench_strip
+
+    variants = {}
+    for spec in specs:
+        name, _, rest = spec.partition("=")
+        python, _, path = rest.partition("@")
+        env = {k: v for k, v in bench_strip.installed_env().items() if k != "PYTHONPATH"}
+        if path:
+            env["PYTHONPATH"] = path
+        variants[name] = (python, env)
+    cpu: dict[str, list[float]] = {name: [] for name in variants}
+    with tempfile.TemporaryDirectory() as out:
+        for i in range(repeat + 1):  # the first round warms everything and is dropped
+            for name, (python, env) in variants.items():
+                c0 = _children_cpu()
+                subprocess.run([python, "-m", "striptheory", *bench_strip.PDSTRIP_CLI, "--quiet", "-o",
+                                f"{out}/r.nc"], check=True, stdout=subprocess.DEVNULL,
+                               stderr=subprocess.DEVNULL, env=env, cwd=out)
+                if i:
+                    cpu[name].append(_children_cpu() - c0)
+    for name, c in cpu.items():
+        print(f"rao process, {name}: CPU best {min(c):.3f} s, median {statistics.median(c):.3f} s "
+              f"(of {repeat}, interleaved)")
+
+
 if __name__ == "__main__":
-    main()
+    if len(sys.argv) > 1 and sys.argv[1] == "compare":
+        compare(sys.argv[2:])
+    else:
+        main()
