@@ -9,6 +9,14 @@ numba cache warm (issue 19, target 1.5 s; :func:`bench_strip.cli_warm`) and wher
 (``python -X importtime``, the largest top-level packages).
 
     python benchmarks/bench_cli_startup.py [REPEAT]
+    python benchmarks/bench_cli_startup.py compare NAME=PYTHON[@PYTHONPATH] ...   # installs interleaved
+
+Figures (2026-12-24 14:24-14:28 UTC, load 1.6-2.7, CPU best / median of 5 interleaved, two runs; `compare`
+with fresh venvs of main e9fee37 and of the h19cli branch, and /work/venv with each tree on PYTHONPATH;
+docs/startup.md): the warm PDStrip-sized ``rao`` process in a fresh core install (no dask) 1.67-1.68 /
+1.72 s on main, 1.44-1.47 / 1.47-1.50 s with scipy.interpolate and scipy.optimize off the rao path
+(target 1.5 s); in /work/venv (dask installed: xarray imports dask.array, and with it scipy.fft, sparse,
+special, for every Variable, +0.25-0.3 s) 1.81-1.88 / 1.88-1.93 s on main, 1.71-1.78 / 1.77-1.85 s.
 """
 
 from __future__ import annotations
