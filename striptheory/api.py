@@ -550,7 +550,7 @@ def _check_linearisation(rao, w_solve, phi_lin, options: RollDampingOptions, hul
 
 # ------------------------------------------------------------------------------------ main API
 def compute_rao(hull, loading=None, omega=None, wave_direction=None, forward_speed=0.0, *,
-                method: str = "frank", speed_terms: str = "stf",
+                method: str = "frank", speed_terms: str = "stf", theory: str = "strip",
                 roll_damping: RollDampingOptions | dict | None = None, reference_point=None,
                 reference_datum: str = "waterline", draught: float | None = None,
                 trim: float | None = None, n_section_frequencies: int = 80,
@@ -569,6 +569,10 @@ def compute_rao(hull, loading=None, omega=None, wave_direction=None, forward_spe
     wave_direction : beta [rad], pi = head seas (default pi). |beta| > 2 pi -> InputError (degrees?).
     forward_speed : U [m/s] >= 0.
     method : 2-D method, "frank" or "lewis". speed_terms : "stf" or "gb".
+    theory : "strip" (Salvesen-Tuck-Faltinsen) or "unified" (zero speed, deep water: Newman's unified
+        slender-body theory for the heave and pitch radiation and the vertical diffraction force, the
+        other modes strip theory; :mod:`striptheory.strip.unified`, docs/unified_theory.md). Attribute
+        ``theory``.
     roll_damping : additional roll damping options (Ikeda, linear, quadratic; linearised at a roll
         amplitude, default :data:`DEFAULT_ROLL_AMPLITUDE` = 10 deg, or for a wave amplitude); see
         :class:`striptheory.loading.RollDampingOptions`. Attribute ``roll_damping_linearisation``.
@@ -638,6 +642,8 @@ def compute_rao(hull, loading=None, omega=None, wave_direction=None, forward_spe
                       "(and its speed terms) is not meant for it (units? speeds are in m/s)", stacklevel=2)
     if speed_terms not in ("stf", "gb"):
         raise InputError(f"speed_terms must be 'stf' or 'gb', got {speed_terms!r}")
+    if theory not in THEORIES:
+        raise InputError(f"theory must be one of {THEORIES}, got {theory!r}")
     if method not in ("frank", "lewis") and section_solver is None:
         raise InputError(f"method must be 'frank' or 'lewis', got {method!r}")
     if surge_damping not in SURGE_DAMPING:
@@ -650,6 +656,11 @@ def compute_rao(hull, loading=None, omega=None, wave_direction=None, forward_spe
     cond = resolve_condition(hull, loading, draught, reference_point, reference_datum, trim=trim)
     from striptheory.finite_depth import check_water_depth
     water_depth = check_water_depth(water_depth, cond.draught + 0.5 * abs(cond.trim))
+    if theory == "unified":
+        from striptheory.strip.unified import check_zero_speed
+        check_zero_speed(speeds)
+        if math.isfinite(water_depth):
+            raise InputError("theory='unified' is implemented in deep water only; use theory='strip'")
     if math.isfinite(water_depth) and section_solver is not None:
         warnings.warn(f"water_depth {water_depth:g} m: the section_solver given is used as it is (the "
                       "finite depth enters its potentials only if it takes it into account)", stacklevel=2)
@@ -701,6 +712,9 @@ def compute_rao(hull, loading=None, omega=None, wave_direction=None, forward_spe
     finally:
         if bar is not None:
             bar.close()
+    if theory == "unified":
+        from striptheory.strip.unified import corrected_coefficients
+        coeffs = corrected_coefficients(coeffs, model, cond.reference_point)
     _warn_negative_surge_inf(float(coeffs.added_mass_inf[0, 0]), a11, hull, a11_method)
     m_mat = inertia_matrix(cond.mass, cond.cog, cond.inertia, cond.reference_point)
     c_mat = hydrostatic_stiffness(model, cond.mass, cond.cog, cond.reference_point)
@@ -741,7 +755,8 @@ def compute_rao(hull, loading=None, omega=None, wave_direction=None, forward_spe
         "cog": cond.cog, "cog_frame": "hydro frame: x from AP, y, z from the waterline [m]",
         "inertia_about_cog": cond.inertia.ravel(),
         "displaced_volume": hs["volume"], "centre_of_buoyancy": np.array([hs["x_b"], 0.0, hs["z_b"]]),
-        "section_method": model.method, "speed_terms": speed_terms, "n_stations": model.n_sections,
+        "section_method": model.method, "speed_terms": speed_terms, "theory": theory,
+        "n_stations": model.n_sections,
         "transom_terms": model.transom, "section_omega": model.omega,
         "section_omega_solved": spline_record.get("solved_omega", model.omega),
         "section_spline_error": float(spline_record.get("spline_error", 0.0)),
@@ -774,6 +789,8 @@ def _take_frequencies(coeffs: StripCoefficients, order: np.ndarray) -> StripCoef
 
 
 SURGE_ZERO_FREQUENCY = ("panel", "lamb")
+#: hydrodynamic theories of ``compute_rao(theory=...)``
+THEORIES = ("strip", "unified")
 
 
 def _warn_encounter_floor(w_e, floor: float, omega, betas, speeds) -> None:

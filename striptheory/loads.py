@@ -500,12 +500,19 @@ def sectional_loads(model: StripModel, ds: xr.Dataset, distribution: MassDistrib
     else:
         factors = depth_factors(model, omega**2 / g)
         k_wave = omega**2 / g
+    unified = None
+    if ds.attrs.get("theory", "strip") == "unified":  # the same sectional corrections as the RAOs'
+        from striptheory.strip.unified import check_zero_speed, diffraction_sources, unified_sections
+
+        check_zero_speed(speeds)
+        unified = unified_sections(model, omega, x_ref)
     for ib, beta in enumerate(betas):
         if math.isfinite(depth):
             wave = finite_depth_wave(model, omega, beta, x_ref, y_ref, depth, g)
         else:
             wave = incident_wave(model, omega, beta, x_ref, y_ref, factors)
         dphi = incident_normal_velocity(model, wave)
+        g_unified = None if unified is None else diffraction_sources(model, unified, dphi)
         if xc.size == 0:
             fk3 = fk_ax = fk_face = np.zeros((n_w, x.size, 3), dtype=complex)
         else:
@@ -530,6 +537,10 @@ def sectional_loads(model: StripModel, ds: xr.Dataset, distribution: MassDistrib
             v3 = -1j * w_s[:, None, None] * s3 + u * e_eta[:, None, :]
             h = model.interpolate(model.h, w_s)
             hv = np.matmul(h, v3[..., None])[..., 0]
+            if unified is not None:  # heave and pitch velocities at O times the interaction's C
+                c_v = (unified.c_heave * (-1j * w_s * eta_o[:, 2])[:, None]
+                       + unified.c_pitch * (-1j * w_s * eta_o[:, 4])[:, None])
+                hv[..., 1] -= rho * unified.sigma * c_v
             a3 = 1j * w_s[:, None, None] * hv
             hbar = h if speed_terms == "stf" else model.interpolate(hbar_src, w_s)
             b3 = hv if speed_terms == "stf" else np.matmul(hbar, v3[..., None])[..., 0]
@@ -547,6 +558,9 @@ def sectional_loads(model: StripModel, ds: xr.Dataset, distribution: MassDistrib
                     k_wave, math.cos(beta), w_s, u)[0]
             if xc.size == 0:
                 continue
+            if g_unified is not None:
+                g_s = g_s.copy()
+                g_s[..., 1] += g_unified
             a3 = a3 - rho * 1j * w_e[:, None, None] * g_s
             bd = g_s
             if speed_terms == "gb" and u != 0.0:
