@@ -144,8 +144,8 @@ def _geometry(x: np.ndarray, n_gauss: int = GAUSS_POINTS) -> _Geometry:
     t, w = 0.5 * (t + 1.0), 0.5 * w
     h = np.diff(x)
     gx = x[:-1, None] + h[:, None] * t[None]
-    return _Geometry(x=x, gauss_x=gx, gauss_w=h[:, None] * w[None], shape_lo=np.broadcast_to(1.0 - t, gx.shape),
-                     dist=np.abs(x[:, None, None] - gx[None]))
+    return _Geometry(x=x, gauss_x=gx, gauss_w=h[:, None] * w[None],
+                     shape_lo=np.broadcast_to(1.0 - t, gx.shape), dist=np.abs(x[:, None, None] - gx[None]))
 
 
 def interaction_matrix(x, K: float, geometry: _Geometry | None = None, table=None) -> np.ndarray:
