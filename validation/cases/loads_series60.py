@@ -2,11 +2,15 @@
 loads (striptheory.loads) against a 3-D Capytaine 3.0 result obtained by integrating the linear pressure
 over the hull panels forward of the cut (validation/capytaine/run_loads.py, stored in
 validation/capytaine/results/series60_cb060_loads.json; a panel row ends exactly at the cut).
+Two hydrodynamic theories: the default strip theory (STF) and Newman's zero-speed unified theory
+(``compute_rao(theory="unified")``, striptheory.strip.unified, docs/unified_theory.md), which adds the
+3-D interaction along the hull to the heave and pitch radiation and the vertical diffraction force.
 
 Both use the hull's loading and the same kind of mass distribution (striptheory.loads.
 default_mass_distribution: mass, LCG, kyy exact); the 3-D side takes its own RAOs (Capytaine's added
 mass, damping, excitation, hydrostatics). Magnitudes are compared; the breakdown moves the 3-D phases
-from the AP to the CG (the strip dataset's reference). Criterion of issue 14: within 10 %.
+from the AP to the CG (the strip dataset's reference). Criterion of issue 14: within 10 % (the
+unified-theory rows; the strip rows keep the method's own deviation on record, explained).
 """
 
 from __future__ import annotations
@@ -30,15 +34,17 @@ PARTS = ("inertia", "radiation", "restoring", "froude_krylov", "diffraction")
 DOFS = (("Surge", 0), ("Heave", 2), ("Pitch", 4))
 
 
-def strip_vbm(hull, omega, x_cut, rao=None):
+def strip_vbm(hull, omega, x_cut, rao=None, theory="strip"):
     """Strip-theory vertical bending moment at ``x_cut`` (body axes) for each ``omega`` in the order
     given, the strip RAOs (n, 6) (CG phase), and the parts (dict of (n,) complex, contributions to the
     moment, :func:`striptheory.loads.sectional_loads` ``parts=True``). ``rao`` (n, 6): drive the load
-    integration with these motions instead (a diagnostic, not in equilibrium)."""
+    integration with these motions instead (a diagnostic, not in equilibrium). ``theory``: "strip"
+    (STF) or "unified" (``compute_rao(theory="unified")``: Newman's zero-speed unified theory for
+    heave, pitch and the vertical diffraction force, the sectional loads with the same corrections)."""
     compute_rao = require("striptheory.api", "compute_rao")
     loads = require("striptheory.loads")
     omega = np.asarray(omega, dtype=float)
-    ds = compute_rao(hull, omega=omega, wave_direction=np.pi, forward_speed=0.0)
+    ds = compute_rao(hull, omega=omega, wave_direction=np.pi, forward_speed=0.0, theory=theory)
     pos = np.array([int(np.argmin(np.abs(ds["omega"].values - w))) for w in omega])  # not assumed sorted
     if rao is not None:
         data = ds["RAO"].values.copy()
@@ -161,20 +167,31 @@ def run(outdir: Path) -> CaseResult:
          f"{f3.get('mass_kg', ref['mass_forward_of_cut']):.6g} kg, LCG {f3.get('xg_m', float('nan')):.4f} m, "
          f"own kyy {f3.get('kyy_own_m', float('nan')):.4f} m (the same distribution; the 3-D total mass "
          f"is rho times the mesh volume, {ref['mass_kg']:.6g} kg, strip {float(ds.attrs['mass']):.6g} kg).")
-    for i, lv in enumerate(lam):
-        res.add(f"|M_y| amidships, lambda/L = {lv:.2f}", "rel. error vs 3-D", abs(m_strip[i] / m3d[i] - 1),
-                TOLERANCE, note=f"strip {m_strip[i]:.4g}, 3-D {m3d[i]:.4g} N m/m; heave RAO strip/3-D "
-                                f"{abs(rao_s[i, 2] / rao3[i, 2]):.3f}, "
-                                f"pitch {abs(rao_s[i, 4] / rao3[i, 4]):.3f}")
+    m_u, rao_u = strip_vbm(hull, omega, x_cut, theory="unified")[:2]
+    m_unified = np.abs(m_u)
     peak = int(np.argmax(m3d))
-    res.add("peak |M_y| (3-D peak frequency)", "rel. error vs 3-D", abs(m_strip[peak] / m3d[peak] - 1),
-            TOLERANCE)
+    for i, lv in enumerate(lam):
+        res.add(f"|M_y| amidships, unified theory, lambda/L = {lv:.2f}", "rel. error vs 3-D",
+                abs(m_unified[i] / m3d[i] - 1), TOLERANCE,
+                note=f"unified {m_unified[i]:.4g}, 3-D {m3d[i]:.4g} N m/m; heave RAO unified/3-D "
+                     f"{abs(rao_u[i, 2] / rao3[i, 2]):.3f}, pitch {abs(rao_u[i, 4] / rao3[i, 4]):.3f}")
+    res.add("peak |M_y| (3-D peak frequency), unified theory", "rel. error vs 3-D",
+            abs(m_unified[peak] / m3d[peak] - 1), TOLERANCE)
+    limit = ("strip theory's heave and pitch hydrodynamics: its A55 is 0.6-0.7 of the 3-D one at these "
+             "frequencies (no interaction along the hull), a method limit; the unified theory's rows hold")
+    for i, lv in enumerate(lam):
+        res.add(f"|M_y| amidships, strip theory, lambda/L = {lv:.2f}", "rel. error vs 3-D",
+                abs(m_strip[i] / m3d[i] - 1), TOLERANCE,
+                note=f"strip {m_strip[i]:.4g}, 3-D {m3d[i]:.4g} N m/m; heave RAO strip/3-D "
+                     f"{abs(rao_s[i, 2] / rao3[i, 2]):.3f}, pitch {abs(rao_s[i, 4] / rao3[i, 4]):.3f}",
+                explanation=limit)
     m_mixed2 = (np.abs(sum(recombine(parts3, per_unit, rao_s).values())) if parts3
                 else np.full(lam.size, np.nan))
-    md.table(["lambda/L", "strip |M_y| [N m/m]", "3-D |M_y| [N m/m]", "strip / 3-D",
-              "strip loads, 3-D motions / 3-D", "3-D pressure, strip motions / 3-D"],
-             [(f"{a:.2f}", f"{b:.4g}", f"{c:.4g}", f"{b / c:.3f}", f"{f / c:.3f}", f"{g / c:.3f}")
-              for a, b, c, f, g in zip(lam, m_strip, m3d, m_mixed, m_mixed2, strict=True)])
+    md.table(["lambda/L", "strip |M_y| [N m/m]", "unified |M_y| [N m/m]", "3-D |M_y| [N m/m]", "strip / 3-D",
+              "unified / 3-D", "strip loads, 3-D motions / 3-D", "3-D pressure, strip motions / 3-D"],
+             [(f"{a:.2f}", f"{b:.4g}", f"{u:.4g}", f"{c:.4g}", f"{b / c:.3f}", f"{u / c:.3f}", f"{f / c:.3f}",
+               f"{g / c:.3f}")
+              for a, b, u, c, f, g in zip(lam, m_strip, m_unified, m3d, m_mixed, m_mixed2, strict=True)])
     md.p("Motions at the CG (phase: incident crest at the CG), strip and 3-D:")
     md.table(["lambda/L", "heave strip", "heave 3-D", "pitch/k strip", "pitch/k 3-D", "surge strip",
               "surge 3-D"],
@@ -182,7 +199,8 @@ def run(outdir: Path) -> CaseResult:
                                   (rao_s[i, 2], rao3[i, 2], rao_s[i, 4] / k[i], rao3[i, 4] / k[i],
                                    rao_s[i, 0], rao3[i, 0])))
               for i in range(lam.size)])
-    data = {"lambda_over_L": lam, "vbm_strip": m_strip, "vbm_3d": m3d, "vbm_strip_loads_3d_motions": m_mixed,
+    data = {"lambda_over_L": lam, "vbm_strip": m_strip, "vbm_unified": m_unified, "vbm_3d": m3d,
+            "vbm_strip_loads_3d_motions": m_mixed,
             "vbm_3d_pressure_strip_motions": m_mixed2}
     if parts3:
         mix = recombine(parts3, per_unit, rao_s)
@@ -259,9 +277,13 @@ def run(outdir: Path) -> CaseResult:
          "motions the two load integrations agree in inertia, restoring and Froude-Krylov to 1 %. The "
          "14-21 % excess at lambda/L 0.6-1.0 comes from strip theory's pitch hydrodynamics (A55 0.6-0.7 "
          "of the 3-D one, the 3-D radiation force per unit pitch 1.5-1.7 times the strip one along the "
-         "hull), through the motions and through the forward half's radiation moment: a method limit.")
+         "hull), through the motions and through the forward half's radiation moment: a method limit. "
+         "Newman's zero-speed unified theory (theory='unified'), which adds that interaction to the heave "
+         "and pitch radiation and the vertical diffraction force, brings A33, A35, A55, B33, B55 within "
+         "2-8 % of the 3-D ones (tests/test_strip_unified.py) and the moment within the criterion.")
     png = plot_panels(outdir / "loads_series60.png",
-                      [{"series": [Series(lam, m_strip, "strip (striptheory.loads)", "o-"),
+                      [{"series": [Series(lam, m_strip, "strip theory (STF)", "o-"),
+                                   Series(lam, m_unified, "unified theory (theory='unified')", "^-"),
                                    Series(lam, m3d, "3-D Capytaine pressure", "s--")],
                         "xlabel": "lambda / L", "ylabel": "|M_y| amidships [N m / m]",
                         "title": "Series 60, Fn 0, head seas"}], ncols=1)
