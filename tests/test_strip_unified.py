@@ -248,3 +248,19 @@ def test_unified_theory_refuses_forward_speed_and_finite_depth():
         compute_rao(hull, omega=[1.0], water_depth=5.0, theory="unified")
     with pytest.raises(InputError, match="theory must be one of"):
         compute_rao(hull, omega=[1.0], theory="3d")
+
+
+def test_cli_rao_theory_unified(tmp_path, capsys):
+    xr = pytest.importorskip("xarray")
+    from striptheory.cli import main
+
+    out = tmp_path / "u.nc"
+    assert main(["rao", "series60_cb060", "--omega", "0.8,1.5", "--headings", "180", "--theory", "unified",
+                 "--quiet", "-o", str(out)]) == 0
+    with xr.open_dataset(out) as ds:
+        assert ds.attrs["theory"] == "unified"
+    bad = tmp_path / "v.nc"
+    assert main(["rao", "series60_cb060", "--omega", "0.8", "--froude", "0.2", "--theory", "unified",
+                 "--quiet", "-o", str(bad)]) == 2
+    assert "zero forward speed" in capsys.readouterr().err
+    assert not bad.exists()

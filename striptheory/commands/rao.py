@@ -35,6 +35,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--method", choices=("frank", "lewis"), default="frank", help="2-D section method")
     parser.add_argument("--speed-terms", choices=("stf", "gb"), default="stf",
                         help="forward-speed terms: Salvesen-Tuck-Faltinsen or Gerritsma-Beukelman")
+    parser.add_argument("--theory", choices=("strip", "unified"), default="strip",
+                        help="strip theory, or at zero speed in deep water Newman's unified theory for "
+                             "heave, pitch and the vertical wave forces (3-D interaction along the hull; "
+                             "docs/unified_theory.md)")
     lin = parser.add_mutually_exclusive_group()
     lin.add_argument("--roll-amplitude", type=float, metavar="DEG",
                      help="roll amplitude [deg] at which the amplitude-dependent roll damping (Ikeda, "
@@ -82,6 +86,7 @@ def summary(ds) -> str:
     a = ds.attrs
     lines = [f"{a.get('hull_name', '')}: draught {a['draught']:.4g} m, mass {a['mass']:.5g} kg, "
              f"{a['n_stations']} stations, {a['section_method']}, speed terms {a['speed_terms']}, "
+             f"theory {a.get('theory', 'strip')}, "
              f"roll damping {a['roll_damping_model']}"]
     ref = np.ravel(a.get("reference_point", [np.nan] * 3)).astype(float)
     lines.append(f"reference point x {ref[0]:.4g} m from AP, y {ref[1]:.4g} m, z {ref[2]:.4g} m from the "
@@ -172,6 +177,9 @@ def run(args: argparse.Namespace) -> int:
     if args.radiation_output and np.size(speeds) != 1:
         raise InputError(f"--radiation-output: give one forward speed (got {np.size(speeds)}); the "
                          "radiation dataset belongs to one speed")
+    if args.radiation_output and args.theory != "strip":
+        raise InputError("--radiation-output: the radiation dataset is strip theory's; it is not "
+                         f"available with --theory {args.theory}")
     if args.omega:
         omega = parse_values(args.omega, "omega")
         if np.any(omega <= 0):
@@ -195,8 +203,9 @@ def run(args: argparse.Namespace) -> int:
             roll = replace(roll or RollDampingOptions(),
                            roll_amplitude=float(np.radians(args.roll_amplitude)))
     ds = compute_rao(hull, loading, omega=omega, wave_direction=np.radians(headings), forward_speed=speeds,
-                     method=args.method, speed_terms=args.speed_terms, roll_damping=roll,
-                     n_section_frequencies=args.section_frequencies, progress=not args.quiet,
+                     method=args.method, speed_terms=args.speed_terms, theory=args.theory,
+                     roll_damping=roll, n_section_frequencies=args.section_frequencies,
+                     progress=not args.quiet,
                      reference_point=ref, reference_datum="baseline",
                      surge_damping=args.surge_damping, surge_zero_frequency=args.surge_zero_frequency,
                      water_depth=args.water_depth)
