@@ -55,6 +55,16 @@ def rao_on_grid(omega, a, b, f, m, c, b44, fine):
     return out
 
 
+def added_roll_damping(ref: cpt.CapytaineReference) -> float:
+    """The linear roll damping added on both sides: ROLL_ZETA of critical from the reference's C44 and
+    M44 + A44 at its roll natural frequency [N m s/rad]."""
+    a_ref, _ = ref.coefficients()
+    m, c = ref.mass_matrix, ref.stiffness
+    wn = roll_natural_frequency(ref.omega, a_ref[:, 3, 3], m[3, 3], c[3, 3])
+    a44n = np.interp(wn, ref.omega, a_ref[:, 3, 3]) if np.isfinite(wn) else a_ref[-1, 3, 3]
+    return float(2 * ROLL_ZETA * np.sqrt(max(c[3, 3], 0.0) * (m[3, 3] + a44n)))
+
+
 def compare_six_dof(
     res: CaseResult,
     md: Markdown,
@@ -70,8 +80,7 @@ def compare_six_dof(
     a_ref, b_ref = ref.coefficients()
     m, c = ref.mass_matrix, ref.stiffness
     wn = roll_natural_frequency(ref.omega, a_ref[:, 3, 3], m[3, 3], c[3, 3])
-    a44n = np.interp(wn, ref.omega, a_ref[:, 3, 3]) if np.isfinite(wn) else a_ref[-1, 3, 3]
-    b44 = 2 * ROLL_ZETA * np.sqrt(max(c[3, 3], 0.0) * (m[3, 3] + a44n))
+    b44 = added_roll_damping(ref)
     ds = cpt.our_dataset(hull, ref, b44_extra=b44, **options)
     a, b, f, rao = cpt.ours_arrays(ds)
     m_ours = ds["inertia_matrix"].transpose("influenced_dof", "radiating_dof").values

@@ -28,10 +28,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ..report import CaseResult, Markdown, finish, fmt, max_rel
+from ..report import CaseResult, Markdown, finish, fmt, max_rel, max_rel_peak
 from . import _capytaine as cpt
 from ._shared import load_hull
-from ._six_dof import compare_six_dof
+from ._six_dof import LAMBDA_RANGE, added_roll_damping, compare_six_dof
 
 NAME = "series60_capytaine"
 DESCRIPTION = ("Series 60 CB=0.60, Fn=0, six modes vs Capytaine: heave/pitch RAO 10 %, roll peak 15 %, "
@@ -55,7 +55,34 @@ def run(outdir: Path) -> CaseResult:
     data.pop("_rao_ours"), data.pop("_rao_ref")
     data["surge_damping"] = compare_surge_damping(res, md, hull, ref)
     data["surge_added_mass"] = compare_surge_added_mass(res, md, hull, ref)
+    data["unified_theory"] = compare_unified_theory(res, md, hull, ref)
     return finish(res, md, outdir, data)
+
+
+def compare_unified_theory(res: CaseResult, md: Markdown, hull, ref) -> dict:
+    """Heave and pitch RAOs of ``theory="unified"`` (Newman's zero-speed unified theory,
+    docs/unified_theory.md) against Capytaine, beside strip theory's, max_rel_peak over lambda/L 0.5-3."""
+    b44 = added_roll_damping(ref)
+    rao_ref = ref.rao(b44_extra=b44)
+    raos = {name: cpt.ours_arrays(cpt.our_dataset(hull, ref, b44_extra=b44, theory=name))[3]
+            for name in ("strip", "unified")}
+    lam = ref.lambda_over_L
+    band = (lam >= LAMBDA_RANGE[0] - 1e-9) & (lam <= LAMBDA_RANGE[1] + 1e-9)
+    k = ref.omega**2 / ref.info["g"]
+    rows, out = [], {}
+    for ib, head in enumerate(ref.headings_deg):
+        for dof, name in ((2, "heave"), (4, "pitch")):
+            scale = k if dof >= 3 else np.ones_like(k)
+            theirs = np.abs(rao_ref[:, ib, dof])[band] / scale[band]
+            err = {t: max_rel_peak(np.abs(r[:, ib, dof])[band] / scale[band], theirs)
+                   for t, r in raos.items()}
+            out[f"{name}_{head:g}"] = err
+            rows.append((f"{head:g}", name, f"{err['strip']:.3f}", f"{err['unified']:.3f}"))
+            res.add(f"{name} RAO {head:g} deg, unified theory", "max_rel_peak", err["unified"], 0.10)
+    md.p("Heave and pitch RAOs with Newman's zero-speed unified theory (`theory=\"unified\"`, "
+         "docs/unified_theory.md) beside strip theory's, max |ours - ref| / max |ref| over lambda/L 0.5-3:")
+    md.table(["heading [deg]", "mode", "strip", "unified"], rows)
+    return out
 
 
 def compare_surge_damping(res: CaseResult, md: Markdown, hull, ref) -> dict:
