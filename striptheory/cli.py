@@ -133,6 +133,14 @@ def main(argv: list[str] | None = None) -> int:
 _GC_YOUNG = 10_000
 
 
+#: thread pools of the BLAS and OpenMP runtimes in the ``striptheory`` program: one thread unless the
+#: environment says otherwise. The linear algebra here is small (tens to a few hundred unknowns), where
+#: a threaded BLAS spins instead of working: with the other core of this 2-core machine busy, the
+#: PDStrip-sized ``rao`` process took 3.3-4.0 s (3.0-3.2 s user CPU) with OpenBLAS's 2 threads against
+#: 1.9-3.7 s (1.75-2.4 s) with one, interleaved (docs/startup.md). Numba's kernels are serial.
+BLAS_THREAD_ENV = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+
+
 def run_command_line() -> None:
     """The ``striptheory`` program (the console script, ``python -m striptheory``): :func:`main` on
     ``sys.argv``, then the process ends without the interpreter's tear-down.
@@ -145,13 +153,16 @@ def run_command_line() -> None:
     and stdout and stderr are flushed; then ``os._exit`` with main's exit code (as mypy's
     ``--fast-exit`` does). An exception out of :func:`main` (argparse's exit for ``--help``, a bug's
     traceback) leaves the ordinary way. :func:`main` itself returns (tests, scripts). The garbage
-    collector's youngest generation is collected every :data:`_GC_YOUNG` allocations instead of 700.
+    collector's youngest generation is collected every :data:`_GC_YOUNG` allocations instead of 700,
+    and the BLAS/OpenMP pools get one thread (:data:`BLAS_THREAD_ENV`) unless the environment sets them.
     """
     import atexit
     import gc
     import os
     import threading
 
+    for name in BLAS_THREAD_ENV:  # before numpy loads its BLAS; a value the user set is kept
+        os.environ.setdefault(name, "1")
     # A run's imports make ~170 000 long-lived objects; the collector's young generation, every 700
     # allocations by default, scans them again and again: 0.2 s of a small rao process, 0.1 s at
     # 10 000 (young garbage waits for that many allocations: bounded, and rare in numpy code).

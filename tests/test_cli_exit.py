@@ -54,3 +54,26 @@ def test_with_another_thread_alive_the_exit_is_the_ordinary_one():
     assert res.returncode == 0, res.stderr
     assert "atexit ran" in res.stdout and "teardown ran" in res.stdout
     assert "not reached" not in res.stdout
+
+
+_BLAS = """
+import os, sys
+import striptheory.cli as cli
+cli.main = lambda: print("blas", [os.environ.get(v) for v in cli.BLAS_THREAD_ENV],
+                         "numpy loaded" if "numpy" in sys.modules else "numpy not loaded") or 0
+cli.run_command_line()
+"""
+
+
+def test_the_program_runs_blas_on_one_thread_unless_told_otherwise():
+    """The BLAS/OpenMP thread counts are set before numpy (and so its BLAS) is loaded, and a value in
+    the environment wins (threadpool sizes are read by the BLAS library when it loads)."""
+    import os
+
+    env = {k: v for k, v in os.environ.items() if k not in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS",
+                                                            "MKL_NUM_THREADS")}
+    res = subprocess.run([sys.executable, "-c", _BLAS], capture_output=True, text=True, timeout=120, env=env)
+    assert "blas ['1', '1', '1'] numpy not loaded" in res.stdout, res.stdout + res.stderr
+    res = subprocess.run([sys.executable, "-c", _BLAS], capture_output=True, text=True, timeout=120,
+                         env={**env, "OPENBLAS_NUM_THREADS": "3"})
+    assert "blas ['3', '1', '1']" in res.stdout, res.stdout + res.stderr
