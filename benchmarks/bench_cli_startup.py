@@ -34,6 +34,18 @@ REPEAT = int(sys.argv[1]) if len(sys.argv) > 1 and sys.argv[1].isdigit() else 5
 TARGET = 1.0  # s
 
 
+def _bench_strip():
+    """benchmarks/bench_strip.py as a module (its PDStrip-sized CLI case and installed environment)."""
+    import os
+
+    here = os.path.dirname(os.path.abspath(__file__))
+    if here not in sys.path:
+        sys.path.insert(0, here)
+    import bench_strip
+
+    return bench_strip
+
+
 def _children_cpu() -> float:
     r = resource.getrusage(resource.RUSAGE_CHILDREN)
     return r.ru_utime + r.ru_stime
@@ -63,10 +75,8 @@ def main() -> None:
         print(f"{'striptheory ' + ' '.join(argv):32s} {min(t):9.3f} {statistics.median(t):11.3f} "
               f"{statistics.median(c):8.3f}")
     print(f"slowest median wall time {worst:.3f} s: {'within' if worst < TARGET else 'ABOVE'} the target")
-    import os
 
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    import bench_strip
+    bench_strip = _bench_strip()
 
     bench_strip.cli_warm()
     cli_variants(bench_strip.PDSTRIP_CLI)
@@ -86,11 +96,9 @@ def cli_variants(argv: list[str], repeat: int = 3) -> None:
     """CPU of the warm ``rao`` process as installed and with dask hidden (xarray imports dask and
     dask.array whenever it is installed; a core install, without the test/sweep extras, has no dask).
     Interleaved, best of ``repeat``, with the bytecode written (:func:`bench_strip.installed_env`)."""
-    import os
     import tempfile
 
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    import bench_strip
+    bench_strip = _bench_strip()
 
     variants = {"as installed": False, "dask hidden": True}
     best: dict[str, float] = {}
@@ -150,11 +158,9 @@ def phase_breakdown(argv: list[str], repeat: int = 3) -> None:
     is not in it). What lies below the work: the imports and the target set-up, the floor of the
     whole-process figure with these libraries."""
     import json
-    import os
     import tempfile
 
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    import bench_strip
+    bench_strip = _bench_strip()
 
     for variant in ("hide", "installed"):
         best: dict[str, float] = {}
@@ -205,11 +211,9 @@ def compare(specs: list[str], repeat: int = 5) -> None:
     a fresh install compiles its numba cache on that first run). Each spec is ``NAME=PYTHON`` or
     ``NAME=PYTHON@PYTHONPATH`` (a package tree put first on the path, e.g. a checkout run in the dev
     venv); the processes run in an empty directory with ``PYTHONPATH`` only as given."""
-    import os
     import tempfile
 
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    import bench_strip
+    bench_strip = _bench_strip()
 
     variants = {}
     for spec in specs:
