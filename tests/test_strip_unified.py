@@ -7,8 +7,8 @@ section (energy: rho omega |sigma|^2 = b33); reciprocity (A35 = A53) and the 3-D
 flux of the matched line sources (B = rho omega / 2 pi int_{|k|<K} |q^(k)|^2 K / sqrt(K^2 - k^2) dk),
 both identities of the 3-D problem that the construction does not impose; a long uniform hull (the
 interaction of a uniform line vanishes, D(0) = 0); the 3-D panel code Capytaine 3.0 on the Series 60
-(stored: validation/capytaine/results/series60_cb060.nc); and the equations of motion (the sectional
-loads close at both ends).
+and the S-175 (stored: validation/capytaine/results/series60_cb060.nc, s175.nc); and the equations of
+motion (the sectional loads close at both ends).
 """
 
 from __future__ import annotations
@@ -35,7 +35,6 @@ from striptheory.strip.unified import (
 )
 
 ROOT = Path(__file__).resolve().parents[1]
-S60_REF = ROOT / "validation" / "capytaine" / "results" / "series60_cb060.nc"
 S60_T, S60_XG, S60_L = 1.356822, 12.4224, 25.5
 G = 9.81
 
@@ -164,16 +163,29 @@ def test_a_long_uniform_hull_has_no_interaction_amidships():
     assert ratios[2] < 0.04
 
 
+def _capytaine_pair(name: str):
+    """The stored Capytaine reference of an embedded hull and our unified and strip datasets at its
+    frequencies, headings, reference point (its rotation centre) and draught."""
+    import json
+
+    xr = pytest.importorskip("xarray")
+    ref = xr.open_dataset(ROOT / "validation" / "capytaine" / "results" / f"{name}.nc")
+    info = json.loads((ROOT / "validation" / "capytaine" / "results" / f"{name}.json").read_text())
+    hull = load_hull(ROOT / "hulls" / name)
+    kw = dict(omega=ref["omega"].values, wave_direction=ref["wave_direction"].values,
+              reference_point=list(info["rotation_center"]), draught=float(info["particulars"]["draught"]),
+              surge_zero_frequency="lamb")
+    return ref, compute_rao(hull, theory="unified", **kw), compute_rao(hull, **kw)
+
+
 @pytest.fixture(scope="module")
 def s60_capytaine():
-    xr = pytest.importorskip("xarray")
-    ref = xr.open_dataset(S60_REF)
-    omega = ref["omega"].values
-    betas = ref["wave_direction"].values
-    hull = load_hull(ROOT / "hulls" / "series60_cb060")
-    uni = compute_rao(hull, omega=omega, wave_direction=betas, theory="unified", surge_zero_frequency="lamb")
-    strip = compute_rao(hull, omega=omega, wave_direction=betas, surge_zero_frequency="lamb")
-    return ref, uni, strip
+    return _capytaine_pair("series60_cb060")
+
+
+@pytest.fixture(scope="module", params=["series60_cb060", "s175"])
+def capytaine_pair(request, s60_capytaine):
+    return s60_capytaine if request.param == "series60_cb060" else _capytaine_pair(request.param)
 
 
 def _coefficient(ds, name, a, b):
@@ -186,11 +198,12 @@ def _coefficient(ds, name, a, b):
     ("added_mass", "Heave", "Pitch", 0.08), ("added_mass", "Pitch", "Heave", 0.08),
     ("radiation_damping", "Heave", "Heave", 0.02), ("radiation_damping", "Pitch", "Pitch", 0.08),
 ])
-def test_unified_coefficients_against_the_3d_panel_code(s60_capytaine, name, a, b, tol):
-    """Series 60 at Fn 0, omega sqrt(L/g) 0.56-4.6 (32 frequencies): the unified heave and pitch
-    coefficients within ``tol`` of Capytaine's at every frequency, where strip theory is 20 % (A33)
-    to 400 times (B55) off."""
-    ref, uni, strip = s60_capytaine
+def test_unified_coefficients_against_the_3d_panel_code(capytaine_pair, name, a, b, tol):
+    """Series 60 and S-175 at Fn 0, omega sqrt(L/g) 0.56-4.6 (32 frequencies): the unified heave and
+    pitch coefficients within ``tol`` of Capytaine's at every frequency (measured: A33 2.5 / 3.1 %,
+    A55 7.3 / 7.3 %, A35 6.8 / 2.7 %, B33 1.3 / 1.6 %, B55 6.8 / 5.5 %), where strip theory is 20 %
+    (A33) to 400 times (B55) off."""
+    ref, uni, strip = capytaine_pair
     r3 = _coefficient(ref, name, a, b)
     err_u = np.abs(_coefficient(uni, name, a, b) / r3 - 1.0)
     err_s = np.abs(_coefficient(strip, name, a, b) / r3 - 1.0)
