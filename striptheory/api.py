@@ -747,7 +747,8 @@ def compute_rao(hull, loading=None, omega=None, wave_direction=None, forward_spe
         linearisation = _check_linearisation(rao, w_solve, phi_lin, roll_damping, hull)
 
     attrs = {
-        "title": "strip-theory RAOs (striptheory)",
+        "title": ("strip-theory RAOs (striptheory)" if theory == "strip" else
+                  "strip-theory RAOs, unified theory for heave and pitch (striptheory)"),
         "software": f"striptheory {__version__}",
         "hull_name": str(getattr(hull, "name", "hull")),
         "hull_source": str(getattr(hull, "source", getattr(hull, "path", ""))),

@@ -505,7 +505,7 @@ def sectional_loads(model: StripModel, ds: xr.Dataset, distribution: MassDistrib
         from striptheory.strip.unified import check_zero_speed, diffraction_sources, unified_sections
 
         check_zero_speed(speeds)
-        unified = unified_sections(model, omega, x_ref)
+        unified = unified_sections(model, weff_all[0, 0], x_ref)   # at max(omega, floor), as the RAOs
     for ib, beta in enumerate(betas):
         if math.isfinite(depth):
             wave = finite_depth_wave(model, omega, beta, x_ref, y_ref, depth, g)

@@ -55,6 +55,7 @@ def test_interaction_symbol_is_its_principal_value_integral(kappa):
         pv_m = quad(lambda lv: 1.0 / (m(lv) - K), 0.0, top, limit=400)[0]
     d = interaction_symbol(np.array([kappa, -kappa]), K)
     assert d[0] == d[1]
+    assert interaction_symbol(np.array([0.0]), K)[0] == 0.0   # D(0) = 0: a uniform line is 2-D
     assert d.real[0] == pytest.approx(-(pv_m - pv_plain) / math.pi, abs=2e-6)
     # the radiation residues: K / sqrt(K^2 - k^2) - 1 below K (3-D waves), -1 above (none)
     im = -(K / math.sqrt(K * K - kappa * kappa) - 1.0) if kappa < K else 1.0
@@ -211,22 +212,50 @@ def test_unified_coefficients_against_the_3d_panel_code(capytaine_pair, name, a,
     assert np.max(err_s) > 0.2
 
 
-def test_unified_head_sea_excitation_against_the_3d_panel_code(s60_capytaine):
-    """Heave and pitch exciting forces in head seas for lambda/L >= 1 (below, short-wave cancellations):
-    unified within 6 % of Capytaine, strip theory 14 % (heave) and 27 % (pitch) above it."""
+@pytest.mark.parametrize("heading", [90.0, 135.0, 180.0])
+def test_unified_excitation_against_the_3d_panel_code(s60_capytaine, heading):
+    """Heave and pitch exciting forces for lambda/L >= 1 (below, the head-sea forces pass through
+    short-wave cancellations): unified within 6 % of Capytaine (measured 0.8-4.1 %), strip theory 10-25 %
+    off (measured 10.2 / 15.0 % at 90 deg, 11.8 / 22.2 % at 135, 14.3 / 25.3 % at 180)."""
     ref, uni, strip = s60_capytaine
     omega = ref["omega"].values
     long_waves = 2 * math.pi * G / omega**2 / S60_L >= 1.0
     exc = ref["excitation_force"]
-    exc = (exc.sel(complex="re") + 1j * exc.sel(complex="im")).sel(wave_direction=math.pi, method="nearest")
-    for dof, tol_s in (("Heave", 0.12), ("Pitch", 0.25)):
+    beta = math.radians(heading)
+    exc = (exc.sel(complex="re") + 1j * exc.sel(complex="im")).sel(wave_direction=beta, method="nearest")
+    for dof in ("Heave", "Pitch"):
         r3 = np.abs(exc.sel(influenced_dof=dof).values[long_waves])
         got = {}
         for key, ds in (("unified", uni), ("strip", strip)):
-            f = ds["excitation_force"].sel(influenced_dof=dof).sel(wave_direction=math.pi, method="nearest")
-            got[key] = np.abs(f.isel(forward_speed=0).values[long_waves]) / r3 - 1.0
-        assert np.max(np.abs(got["unified"])) < 0.06, dof
-        assert np.max(got["strip"]) > tol_s, dof
+            f = ds["excitation_force"].sel(influenced_dof=dof).sel(wave_direction=beta, method="nearest")
+            got[key] = np.abs(np.abs(f.isel(forward_speed=0).values[long_waves]) / r3 - 1.0)
+        assert np.max(got["unified"]) < 0.06, dof
+        assert np.max(got["strip"]) > 0.08, dof
+
+
+def test_unified_loads_close_with_an_omega_floor_above_the_lowest_frequency():
+    """The RAOs' coefficients at max(omega, floor): the unified corrections there too, in the global
+    coefficients and in the sectional loads alike (frequencies unsorted)."""
+    hull = load_hull(ROOT / "hulls" / "series60_cb060")
+    ds = compute_rao(hull, omega=[1.6, 0.9, 1.2], wave_direction=math.pi, theory="unified", omega_floor=1.0,
+                     surge_zero_frequency="lamb")
+    v = compute_loads(hull, ds)["vertical_bending_moment"].values
+    scale = np.abs(v).max(axis=-1)
+    assert np.all(np.maximum(np.abs(v[..., 0]), np.abs(v[..., -1])) <= 0.01 * scale)
+
+
+def test_end_jumps_are_the_limit_of_steep_ramps():
+    """q = 1 + 0.3 x on [-5, 5], zero outside (jumps at both ends, kept by the end terms of W): at the
+    interior nodes, the same as with the jump replaced by a linear ramp of width 1e-5 (the q' terms)."""
+    K, a = 0.7, 5.0
+    x = np.linspace(-a, a, 201)
+    q = 1.0 + 0.3 * x
+    with_jumps = interaction_matrix(x, K) @ q
+    eps = 1e-5
+    xe = np.concatenate([[-a - eps], x, [a + eps]])
+    ramps = (interaction_matrix(xe, K) @ np.concatenate([[0.0], q, [0.0]]))[1:-1]
+    inner = slice(20, -20)
+    assert np.max(np.abs(with_jumps[inner] - ramps[inner])) < 1e-4 * np.max(np.abs(with_jumps[inner]))
 
 
 def test_unified_loads_close_at_both_ends_and_from_both_sides():
@@ -264,8 +293,16 @@ def test_unified_theory_refuses_forward_speed_and_finite_depth():
 
 
 def test_cli_rao_theory_unified(tmp_path, capsys):
-    xr = pytest.importorskip("xarray")
+    import argparse
+
+    from striptheory.api import THEORIES
     from striptheory.cli import main
+    from striptheory.commands import rao as rao_command
+
+    xr = pytest.importorskip("xarray")
+    parser = argparse.ArgumentParser()
+    rao_command.add_arguments(parser)
+    assert tuple(next(a for a in parser._actions if a.dest == "theory").choices) == THEORIES
 
     out = tmp_path / "u.nc"
     assert main(["rao", "series60_cb060", "--omega", "0.8,1.5", "--headings", "180", "--theory", "unified",

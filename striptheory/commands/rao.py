@@ -35,7 +35,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--method", choices=("frank", "lewis"), default="frank", help="2-D section method")
     parser.add_argument("--speed-terms", choices=("stf", "gb"), default="stf",
                         help="forward-speed terms: Salvesen-Tuck-Faltinsen or Gerritsma-Beukelman")
-    parser.add_argument("--theory", choices=("strip", "unified"), default="strip",
+    parser.add_argument("--theory", choices=("strip", "unified"), default="strip",  # api.THEORIES (not
+                        # imported: a command module loads nothing heavy before run())
                         help="strip theory, or at zero speed in deep water Newman's unified theory for "
                              "heave, pitch and the vertical wave forces (3-D interaction along the hull; "
                              "docs/unified_theory.md)")

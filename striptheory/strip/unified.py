@@ -37,7 +37,8 @@ Formulation (time factor exp(-i omega t), deep water, K = omega^2 / g, x from th
     Matching: ``q = sigma + tau C`` and ``C = I[q]``, so ``C = (1 - W tau)^-1 W sigma`` with W the
     matrix of I on the stations (q piecewise linear between stations, zero outside the hull).
 
-    Forces: ``-rho int phi_h n_z dl = -rho sigma`` (from the damping identity), so the sectional
+    Forces: ``-rho int phi_h n_z dl = -rho sigma`` (Green's identity of ``phi_h`` with ``phi_2D``,
+    with ``rho omega |sigma|^2 = b33``), so the sectional
     vertical radiation force per unit velocity ``a33 + i b33 / omega`` of the strip section gains
     ``-rho sigma C``, with C of the motion's own source distribution: heave ``sigma``, pitch about
     x_r ``-(x - x_r) sigma``. The diffraction potential of the head-sea inner problem gains ``C_D
@@ -65,7 +66,8 @@ EULER_GAMMA = 0.5772156649015329
 
 #: Gauss-Legendre points per station interval for the regular part of the kernel
 GAUSS_POINTS = 8
-#: argument above which H0 - Y0 is taken from its asymptotic series (error < 1e-9 there)
+#: argument above which H0 - Y0 is taken from its asymptotic series (next term ~2e-9 there; the
+#: table below it is linearly interpolated, ~1e-6)
 _STRUVE_ASYMPTOTIC = 25.0
 _STRUVE_STEP = 0.0025
 
@@ -80,12 +82,14 @@ def interaction_symbol(k, K: float) -> np.ndarray:
     integral ``-(1/pi) PV int_0^inf [1/(sqrt(l^2 + k^2) - K) - 1/(l - K)] dl`` plus the radiation
     residues (tested against the integral)."""
     k = np.abs(np.asarray(k, dtype=float))
-    out = np.empty(k.shape, dtype=complex)
-    lo = k < K
+    out = np.zeros(k.shape, dtype=complex)      # D(0) = 0, the limit k -> 0
+    zero = k == 0
+    k = np.where(zero, 1.0, k)
+    lo = (k < K) & ~zero
     b = np.sqrt(K * K - k[lo] ** 2)
     out[lo] = (-(np.log(2.0 * K / k[lo]) - (K / b) * np.log((K + b) / k[lo])) / math.pi
                - 1j * (K / b - 1.0))
-    hi = ~lo
+    hi = ~lo & ~zero
     a = np.sqrt(k[hi] ** 2 - K * K)
     out[hi] = -(np.log(2.0 * K / k[hi]) + (K / a) * (0.5 * math.pi + np.arccos(a / k[hi]))) / math.pi + 1j
     return out
@@ -277,7 +281,8 @@ def radiation_correction(model: StripModel, us: UnifiedSections) -> np.ndarray:
 def diffraction_sources(model: StripModel, us: UnifiedSections, dphi: np.ndarray) -> np.ndarray:
     """(n_w, n_s) the heave column's correction ``sigma C_D`` to the strip Haskind integral ``g_s``
     (``-sum psi_heave dphi0/dn dl``) for the incident normal velocities ``dphi`` (n_w, n_s, n_p),
-    :func:`striptheory.strip.excitation.incident_normal_velocity` unfolded, at ``us.omega``."""
+    :func:`striptheory.strip.excitation.incident_normal_velocity` unfolded; the potentials and the
+    interaction at ``us.omega`` (the frequencies the strip potentials are taken at)."""
     phi = model.interpolate(model.potential[:, :, 1, :], us.omega)
     direct = np.sum(phi * dphi, axis=-1)
     mirror = np.sum(np.conj(phi) * dphi, axis=-1)
@@ -308,10 +313,13 @@ def corrected_coefficients(coeffs, model: StripModel, reference_point):
     x_ref, y_ref = float(ref[0]), float(ref[1])
     t = rigid_transform([x_ref, 0.0, 0.0], ref)
     omega = coeffs.omega
-    us = unified_sections(model, omega, x_ref)
+    # the radiation at the frequency the strip coefficients were taken at (max(omega, floor)), the
+    # incident wave at omega, as in strip theory
+    w_eff = coeffs.omega_effective[0, 0]
+    us = unified_sections(model, w_eff, x_ref)
     d = t.T @ radiation_correction(model, us) @ t                         # (n_w, 6, 6)
     am = coeffs.added_mass + d.real[None, None]
-    bd = coeffs.radiation_damping + (omega[:, None, None] * d.imag)[None, None]
+    bd = coeffs.radiation_damping + (w_eff[:, None, None] * d.imag)[None, None]
     fd = coeffs.diffraction.copy()
     for ib, beta in enumerate(coeffs.wave_direction):
         dphi = incident_normal_velocity(model, incident_wave(model, omega, float(beta), x_ref, y_ref))
