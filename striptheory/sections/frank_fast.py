@@ -33,6 +33,7 @@ from numba.extending import intrinsic
 
 from striptheory.sections.green import (
     _LEVEL_SCALE,
+    EULER_GAMMA,
     FAST_CELLS,
     FAST_LEVEL_MAX,
     FAST_LEVEL_MIN,
@@ -490,6 +491,12 @@ def _expe1_pair(x1, y1, x2, y2, tflat):
     return True, g1r, (-g1i if lo1 else g1i), g2r, (-g2i if lo2 else g2i)
 
 
+#: Below the table, max(-Re W, |Im W|) < 2^FAST_LEVEL_MIN (|W| < 0.0056): the power series of E1 in
+#: :func:`_vertex_values` with this many terms (the next one is < 1e-17 of E1 there).
+_SMALL_W = math.ldexp(1.0, FAST_LEVEL_MIN)
+_SMALL_TERMS = 5
+
+
 @njit(cache=True, fastmath={"contract"}, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def _vertex_values(kk, ep, ev, wre, wim, tflat, fdr, fdi, fmr, fmi):
     """F(K w) = exp(K w) E1(K w) + i pi sgn(Im w) exp(K w) (real and imaginary parts; sgn(0) = +1) at
@@ -534,13 +541,30 @@ def _vertex_values(kk, ep, ev, wre, wim, tflat, fdr, fdi, fmr, fmi):
                 e = ep * (ev[v].conjugate() if mirror else ev[v])
                 xq = -kk * wre[qs]
                 y = kk * wim[qs]
-                # the pair was off the table if either point was: this one may be on it
-                ok, gr, gi, _, _ = _expe1_pair(xq, y, xq, y, tflat)
-                if not ok:
-                    # Re W <= 0 (the setup checks it); W = 0 (a field point on a vertex) cannot occur
-                    g = expe1_left_off_table(xq, abs(y))
+                ya = abs(y)
+                if xq < _SMALL_W and ya < _SMALL_W:
+                    # below the table (|K w| < 2^FAST_LEVEL_MIN: the lowest wave numbers, where most
+                    # pairs are): exp(W) E1(W) = exp(W) (-gamma - Log W - sum_n (-W)^n / (n n!)), with
+                    # exp(W) = e known, in the upper half-plane (conjugated back below)
+                    eu = e if y >= 0.0 else e.conjugate()
+                    mw = complex(xq, -ya)  # -W
+                    term = mw
+                    acc = mw
+                    for t in range(2, _SMALL_TERMS + 1):
+                        term = term * mw / t
+                        acc += term / t
+                    g = eu * (-EULER_GAMMA - complex(0.5 * math.log(xq * xq + ya * ya), math.atan2(ya, -xq))
+                              - acc)
                     gr = g.real
                     gi = -g.imag if y < 0.0 else g.imag
+                else:
+                    # the pair was off the table if either point was: this one may be on it
+                    ok, gr, gi, _, _ = _expe1_pair(xq, y, xq, y, tflat)
+                    if not ok:
+                        # Re W <= 0 (the setup checks it); W = 0 (a field point on a vertex) cannot occur
+                        g = expe1_left_off_table(xq, ya)
+                        gr = g.real
+                        gi = -g.imag if y < 0.0 else g.imag
                 sg = math.pi if wim[qs] >= 0.0 else -math.pi
                 fr[v] = gr - sg * e.imag
                 fi[v] = gi + sg * e.real
@@ -678,7 +702,7 @@ def frank_fast_setup(vy, vz, curv, lid_y, rhs_s0, rhs_a0):
 
 #: Wave numbers assembled by one call of :func:`_assemble_block` before :func:`_solve_block` solves them
 #: (four (B, n_f, n_f) real matrices: ~0.3 MB per 16 wave numbers at n_f = 48 unknowns).
-BLOCK = 16
+BLOCK = 8
 
 
 def frank_fast_frequencies(geometry, n, lid_on, lid_full, kks, rhs_s, rhs_a, table, lo, hi,
