@@ -152,7 +152,7 @@ def _curve_errors(a, d):
 def test_default_coarse_grid_holds_its_tolerance_against_every_frequency_solved(xi_top):
     """Every curve of every section within SPLINE_TOLERANCE (5e-3) of its peak and within the recorded
     estimate, against Frank solved at all 80 grid frequencies; the forward-speed grids of the PDStrip-sized
-    Series 60 case (xi up to 8: the semicircle splined from 21 nodes, the Lewis form refined to 41, the
+    Series 60 case (xi up to 8: the semicircle splined from 21 nodes, the Lewis form refined locally, the
     Series 60 section, nu = omega^2 max(B/2, T) / g above 12, started on 41) and of the Wigley III sweep
     (xi up to 19: all started on 41)."""
     from striptheory.api import default_section_solver
@@ -213,7 +213,7 @@ def test_series60_raos_with_the_default_coarse_grid_match_every_frequency_solved
 
 
 def test_refined_and_started_fine_sections_agree_solved_together_or_apart():
-    """The three paths (splined from 21 nodes, refined to 41, started on 41) in one call give the same
+    """The three paths (splined from 21 nodes, refined locally, started on 41) in one call give the same
     numbers as each section in its own call (as with the progress bar)."""
     from striptheory.api import default_section_solver
 
@@ -225,7 +225,10 @@ def test_refined_and_started_fine_sections_agree_solved_together_or_apart():
         a = spline_section_solver(frank)([c], grid, RHO, G)[0]
         assert np.array_equal(a.added_mass, t.added_mass) and np.array_equal(a.potential, t.potential)
         assert np.array_equal(a.info["spline_from_omega"], t.info["spline_from_omega"])
-    assert [t.info["spline_from_omega"].size for t in together] == [21, 41, 41]
+    # splined from 21 nodes; refined locally (midpoints next to the nodes above the tolerance only);
+    # started on 41
+    sizes = [t.info["spline_from_omega"].size for t in together]
+    assert sizes[0] == 21 and 21 < sizes[1] < 41 and sizes[2] == 41, sizes
 
 
 def test_refinement_with_kept_setups_is_bit_identical_to_solving_afresh():

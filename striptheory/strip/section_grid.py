@@ -90,20 +90,6 @@ def estimated_spline_error(s: np.ndarray, values: np.ndarray) -> float:
     return float(np.max(_skip_error(s, values, 2))) / CUBIC_RATIO
 
 
-def _section_errors(sections: list) -> list[float]:
-    """Estimated spline error of each solved section (0 for a null section); the sections solved on the
-    same nodes share one spline (added mass and damping of all of them stacked)."""
-    errs = [0.0] * len(sections)
-    for group in _same_nodes(sections):
-        s = np.sqrt(sections[group[0]].omega)
-        both = np.stack([np.stack([sections[i].added_mass, sections[i].damping], axis=1) for i in group],
-                        axis=1)
-        est = np.max(_skip_error(s, both, 2), axis=-1) / CUBIC_RATIO       # (len(group), 2)
-        for i, e in zip(group, est, strict=True):
-            errs[i] = 0.0 if sections[i].info.get("null_section") else float(max(e[0], e[1]))
-    return errs
-
-
 def _same_nodes(sections: list) -> list[list[int]]:
     """Indices of ``sections`` grouped by identical frequency nodes (first appearance order)."""
     groups: dict[bytes, list[int]] = {}
@@ -119,14 +105,74 @@ def _interleave(coarse: np.ndarray, mid: np.ndarray) -> np.ndarray:
     return out
 
 
-def _refined(h, m):
-    """Section ``h`` (solved on n nodes) with the solution ``m`` on its n - 1 midpoints merged in."""
+def _curve_deviation(at_s, values_at, sub, peak_values) -> np.ndarray:
+    """Per node of ``at_s``: the largest deviation of ``sub`` (the spline's values there) from
+    ``values_at`` over the curves of :data:`_CURVES` of added mass and damping, each as a fraction of its
+    peak over ``peak_values`` (0 for a zero curve)."""
+    out = np.zeros(at_s.size)
+    for k, j in _CURVES:
+        peak = np.max(np.abs(peak_values[:, :, k, j]), axis=0)  # (2,): added mass, damping
+        dev = np.abs(sub[:, :, k, j] - values_at[:, :, k, j])
+        out = np.maximum(out, np.max(np.where(peak > 0, dev / np.where(peak > 0, peak, 1.0), 0.0), axis=1))
+    return out
+
+
+def _node_errors_all(sections: list) -> list[np.ndarray]:
+    """Per solved section (odd number of nodes): the estimated spline error at each node, as a fraction
+    of each curve's peak (largest over the curves of :data:`_CURVES`): at the skipped nodes of the
+    spline through every 2nd node, their deviation divided by :data:`CUBIC_RATIO`; 0 at the others and
+    for a null section. The sections on the same nodes share one spline matrix."""
+    out: list = [None] * len(sections)
+    for group in _same_nodes(sections):
+        s = np.sqrt(sections[group[0]].omega)
+        keep = np.arange(0, s.size, 2)
+        skip = np.arange(1, s.size, 2)
+        mat = _spline_matrix(s[keep], s[skip])
+        for i in group:
+            h = sections[i]
+            e = np.zeros(s.size)
+            if not h.info.get("null_section"):
+                both = np.stack([h.added_mass, h.damping], axis=1)  # (n, 2, 3, 3)
+                sub = np.tensordot(mat, both[keep], axes=1)
+                e[skip] = _curve_deviation(s[skip], both[skip], sub, both) / CUBIC_RATIO
+            out[i] = e
+    return out
+
+
+def _new_node_errors(h, m) -> np.ndarray:
+    """Estimated spline error at the new nodes of ``m`` (solved at midpoints between nodes of ``h``):
+    the deviation there of the spline through the nodes of ``h``, divided by :data:`CUBIC_RATIO` (the
+    halved spacing around them), as a fraction of each curve's peak over both (0 for a null section)."""
+    if h.info.get("null_section"):
+        return np.zeros(m.omega.size)
+    s = np.sqrt(h.omega)
+    at = np.sqrt(m.omega)
+    both_h = np.stack([h.added_mass, h.damping], axis=1)
+    both_m = np.stack([m.added_mass, m.damping], axis=1)
+    sub = np.tensordot(_spline_matrix(s, at), both_h, axes=1)
+    return _curve_deviation(at, both_m, sub, np.concatenate((both_h, both_m))) / CUBIC_RATIO
+
+
+def _bisected(sc: np.ndarray, errs: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray]:
+    """Midpoints of the intervals of the nodes ``sc`` next to a node whose estimate ``errs`` exceeds
+    ``tol`` (ascending), and for each the larger estimate of its two end nodes (its parents)."""
+    e = np.where(errs > tol, errs, 0.0)
+    parent = np.maximum(e[1:], e[:-1])  # interval (p - 1, p) or (p, p + 1) of a node p above tol
+    cut = parent > 0.0
+    return 0.5 * (sc[1:] + sc[:-1])[cut], parent[cut]
+
+
+def _merged(h, m):
+    """Section ``h`` with the solution ``m`` at further frequencies merged in (ascending), and the order
+    that sorts ``h``'s then ``m``'s frequencies."""
     n = h.omega.size
+    omega = np.concatenate((h.omega, m.omega))
+    order = np.argsort(omega, kind="stable")
     info = {k: v for k, v in h.info.items() if not (isinstance(v, np.ndarray) and v.ndim and v.shape[0] == n)}
-    return dataclasses.replace(h, omega=_interleave(h.omega, m.omega),
-                               added_mass=_interleave(h.added_mass, m.added_mass),
-                               damping=_interleave(h.damping, m.damping),
-                               potential=_interleave(h.potential, m.potential), info=info)
+    return dataclasses.replace(h, omega=omega[order],
+                               added_mass=np.concatenate((h.added_mass, m.added_mass))[order],
+                               damping=np.concatenate((h.damping, m.damping))[order],
+                               potential=np.concatenate((h.potential, m.potential))[order], info=info), order
 
 
 def _splined_all(sections: list, omega: np.ndarray) -> list:
@@ -217,31 +263,44 @@ def spline_section_solver(solver: Callable, n_solve: int = N_SECTION_SOLVES, tol
                             strict=True):
                 level[i] = h
             solves += len(group) * size
-        errs = _section_errors(level)
+        # per node: the estimated error of the spline near it (the first level: the skipped nodes)
+        node_errs = _node_errors_all(level)
+        errs = [float(np.max(e)) if e.size else 0.0 for e in node_errs]
         first_errs = list(errs)
         refined = np.zeros(len(level), dtype=bool)
+        rough = np.zeros(len(level), dtype=bool)
         while True:
-            bad = [i for i, e in enumerate(errs) if e > tol and 2 * nodes[i].size - 1 < omega.size]
+            # the intervals next to each node whose estimate exceeds tol are halved (local refinement),
+            # unless that would reach the grid size (then the full grid, below)
+            new = [_bisected(nodes[i], node_errs[i], tol) if errs[i] > tol and not rough[i] else None
+                   for i in range(len(contours))]
+            bad = [i for i, m in enumerate(new) if m is not None and nodes[i].size + m[0].size < omega.size]
             if setups:
                 for i in set(range(len(contours))) - set(bad):  # done with: free its set-up
                     setups.pop(id(contours[i]), None)
             if not bad:
                 break
-            for size in sorted({nodes[i].size for i in bad}):
-                group = [i for i in bad if nodes[i].size == size]
-                sc = nodes[group[0]]
-                mid = 0.5 * (sc[1:] + sc[:-1])
+            for key in dict.fromkeys(new[i][0].tobytes() + nodes[i].tobytes() for i in bad):
+                group = [i for i in bad if new[i][0].tobytes() + nodes[i].tobytes() == key]
+                sc, mid = nodes[group[0]], new[group[0]][0]
                 # the solver must see the same highest wave number as on the first level (Frank sizes its
                 # lid by it): the kept set-up has it, otherwise the top frequency is solved again
                 top = [] if reuse else [sc[-1]]
                 extra = level_solver([contours[i] for i in group], np.append(mid, top) ** 2)
                 solves += len(group) * (mid.size + len(top))
                 for i, m in zip(group, extra, strict=True):
-                    level[i] = _refined(level[i], _first_n(m, mid.size))
-                    nodes[i] = _interleave(sc, mid)
+                    m = _first_n(m, mid.size)
+                    old_errs = np.where(node_errs[i] > tol, 0.0, node_errs[i])  # those nodes: resolved
+                    est = _new_node_errors(level[i], m)
+                    # the spline's deviation at the new nodes was estimated (before they were solved) by
+                    # their parents' estimates; more than twice that (deviations falling by less than 4
+                    # per halving, against 8-16 for a smooth curve): not smooth, the full grid (below)
+                    rough[i] = bool(np.any(CUBIC_RATIO * est > 2.0 * new[i][1]))
+                    level[i], order = _merged(level[i], m)
+                    nodes[i] = np.concatenate((sc, mid))[order]
+                    node_errs[i] = np.concatenate((old_errs, est))[order]
+                    errs[i] = np.inf if rough[i] else float(np.max(node_errs[i]))
                     refined[i] = True
-                for i, e in zip(group, _section_errors([level[i] for i in group]), strict=True):
-                    errs[i] = e
         # each section on its own: splined, or solved on the full grid if its estimate still exceeds tol,
         # so the result for a section does not depend on which others are solved in the same call
         bad = [i for i, e in enumerate(errs) if e > tol]
