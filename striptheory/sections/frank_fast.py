@@ -238,16 +238,45 @@ def rankine_hull_both(vy, vz, curv):
     pz = 0.5 * (vz[:-1] + vz[1:]) + sag * fnz
     sy = _IMAGES[:, 0, None, None]  # (4, 1, 1)
     sz = _IMAGES[:, 1, None, None]
-    # P - V for every copy, field point and vertex: (4, n, n + 1)
-    ry = py[None, :, None] - sy * vy[None, None, :]
-    rz = pz[None, :, None] - sz * vz[None, None, :]
-    lr = np.log(ry * ry + rz * rz)
-    # flat segments (rankine_segment): tangent of the reflected panel, local coordinates of P
-    tys = sy * ty  # (4, 1, n)
+    tys = sy * ty  # (4, 1, n): tangent of the reflected panel
     tzs = sz * tz
-    u1 = ry[:, :, :-1] * tys + rz[:, :, :-1] * tzs
+    # P - V for every copy, field point and vertex, (4, n, n + 1): the y parts for s_y = +1 (copies 0, 1)
+    # and -1 (2, 3), the z parts for s_z = +1 (0, 2) and -1 (1, 3); each product of a part with the
+    # tangent once, the four copies from them by exact sign changes (the same numbers as per copy)
+    ryp = py[:, None] - vy
+    rym = py[:, None] + vy
+    rzp = pz[:, None] - vz
+    rzm = pz[:, None] + vz
+    yp2 = ryp * ryp
+    ym2 = rym * rym
+    zp2 = rzp * rzp
+    zm2 = rzm * rzm
+    lr = np.empty((4, n, n + 1))
+    np.add(yp2, zp2, out=lr[0])
+    np.add(yp2, zm2, out=lr[1])
+    np.add(ym2, zp2, out=lr[2])
+    np.add(ym2, zm2, out=lr[3])
+    np.log(lr, out=lr)
+    # flat segments (rankine_segment): local coordinates of P, u1 along and h across the panel
+    ryp = ryp[:, :-1]
+    rym = rym[:, :-1]
+    rzp = rzp[:, :-1]
+    rzm = rzm[:, :-1]
+    a_p, a_m, b_p, b_m = ryp * ty, rym * ty, rzp * tz, rzm * tz
+    c_p, c_m, d_p, d_m = rzp * ty, rzm * ty, ryp * tz, rym * tz
+    u1 = np.empty((4, n, n))
+    np.add(a_p, b_p, out=u1[0])
+    np.subtract(a_p, b_m, out=u1[1])
+    np.subtract(b_p, a_m, out=u1[2])
+    np.add(a_m, b_m, out=u1[3])
+    np.negative(u1[3], out=u1[3])
+    h = np.empty((4, n, n))
+    np.subtract(c_p, d_p, out=h[0])
+    np.add(c_m, d_p, out=h[1])
+    np.add(c_p, d_m, out=h[2])
+    np.negative(h[2], out=h[2])
+    np.subtract(d_m, c_m, out=h[3])
     u2 = u1 - ln
-    h = rz[:, :, :-1] * tys - ry[:, :, :-1] * tzs
     lr1 = lr[:, :, :-1]
     lr2 = lr[:, :, 1:]
     # the subtended angle from (P - V_a) to (P - V_b): atan2 of their cross product L h and their dot

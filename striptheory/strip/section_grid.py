@@ -105,15 +105,16 @@ def _interleave(coarse: np.ndarray, mid: np.ndarray) -> np.ndarray:
     return out
 
 
-def _curve_deviation(at_s, values_at, sub, peak_values) -> np.ndarray:
-    """Per node of ``at_s``: the largest deviation of ``sub`` (the spline's values there) from
-    ``values_at`` over the curves of :data:`_CURVES` of added mass and damping, each as a fraction of its
-    peak over ``peak_values`` (0 for a zero curve)."""
-    out = np.zeros(at_s.size)
+def _curve_deviation(values_at, sub, peak_values) -> np.ndarray:
+    """Per node (axis 0 of ``values_at``, (m, ..., 2, 3, 3): added mass and damping, any batch axes
+    between): the largest deviation of ``sub`` (the spline's values there) from ``values_at`` over the
+    curves of :data:`_CURVES`, each as a fraction of its peak over axis 0 of ``peak_values`` (0 for a
+    zero curve); result (m, ...)."""
+    out = np.zeros(values_at.shape[:-3])
     for k, j in _CURVES:
-        peak = np.max(np.abs(peak_values[:, :, k, j]), axis=0)  # (2,): added mass, damping
-        dev = np.abs(sub[:, :, k, j] - values_at[:, :, k, j])
-        out = np.maximum(out, np.max(np.where(peak > 0, dev / np.where(peak > 0, peak, 1.0), 0.0), axis=1))
+        peak = np.max(np.abs(peak_values[..., k, j]), axis=0)  # (..., 2)
+        inv = np.where(peak > 0, 1.0 / np.where(peak > 0, peak, 1.0), 0.0)
+        out = np.maximum(out, np.max(np.abs(sub[..., k, j] - values_at[..., k, j]) * inv, axis=-1))
     return out
 
 
@@ -121,20 +122,20 @@ def _node_errors_all(sections: list) -> list[np.ndarray]:
     """Per solved section (odd number of nodes): the estimated spline error at each node, as a fraction
     of each curve's peak (largest over the curves of :data:`_CURVES`): at the skipped nodes of the
     spline through every 2nd node, their deviation divided by :data:`CUBIC_RATIO`; 0 at the others and
-    for a null section. The sections on the same nodes share one spline matrix."""
+    for a null section. The sections on the same nodes share one spline (their arrays stacked)."""
     out: list = [None] * len(sections)
     for group in _same_nodes(sections):
         s = np.sqrt(sections[group[0]].omega)
         keep = np.arange(0, s.size, 2)
         skip = np.arange(1, s.size, 2)
-        mat = _spline_matrix(s[keep], s[skip])
-        for i in group:
-            h = sections[i]
+        both = np.stack([np.stack([sections[i].added_mass, sections[i].damping], axis=1) for i in group],
+                        axis=1)  # (n, sections, 2, 3, 3)
+        sub = np.tensordot(_spline_matrix(s[keep], s[skip]), both[keep], axes=1)
+        dev = _curve_deviation(both[skip], sub, both) / CUBIC_RATIO  # (skipped, sections)
+        for c, i in enumerate(group):
             e = np.zeros(s.size)
-            if not h.info.get("null_section"):
-                both = np.stack([h.added_mass, h.damping], axis=1)  # (n, 2, 3, 3)
-                sub = np.tensordot(mat, both[keep], axes=1)
-                e[skip] = _curve_deviation(s[skip], both[skip], sub, both) / CUBIC_RATIO
+            if not sections[i].info.get("null_section"):
+                e[skip] = dev[:, c]
             out[i] = e
     return out
 
@@ -150,7 +151,7 @@ def _new_node_errors(h, m) -> np.ndarray:
     both_h = np.stack([h.added_mass, h.damping], axis=1)
     both_m = np.stack([m.added_mass, m.damping], axis=1)
     sub = np.tensordot(_spline_matrix(s, at), both_h, axes=1)
-    return _curve_deviation(at, both_m, sub, np.concatenate((both_h, both_m))) / CUBIC_RATIO
+    return _curve_deviation(both_m, sub, np.concatenate((both_h, both_m))) / CUBIC_RATIO
 
 
 def _bisected(sc: np.ndarray, errs: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray]:
