@@ -324,31 +324,39 @@ def rankine_hull_both(vy, vz, curv):
         val += ac * rn + 0.5 * c2 * np.log(d2)
         gy += ac * cny + e * dy0
         gz += ac * cnz + e * dz0
-        k, i, j = np.nonzero(any_ & near)
-        if k.size:
-            # per copy and panel: the chord's Gauss points and the arc's offsets from them (4, n, 16)
+        q = np.flatnonzero(any_ & near)  # flat indices into (4, n, n) (1-D takes: cheaper than 3)
+        if q.size:
+            j = q % n
+            kj = (q // (n * n)) * n + j  # into (4, n) per copy and panel
+            # in the frame of each near pair's reflected panel (origin at its chord mid-point): P at
+            # (xi, eta) (eta = rn, along the normal), the chord's Gauss points at (sg, 0), the arc's at
+            # (sg, off); the gradient rotated back by the panel's tangent and normal
             half = 0.5 * ln[:, None]
             sg = half * _GAUSS_X[None, :]
             wg = half * _GAUSS_W[None, :]  # (n, 16)
             off = 0.5 * kap[:, None] * (half * half - sg * sg)
             wj = wg * np.sqrt(1.0 + (kap[:, None] * sg) ** 2)
-            cy = my[:, 0, :, None] + sg[None] * tys[:, 0, :, None]
-            cz = mz[:, 0, :, None] + sg[None] * tzs[:, 0, :, None]
-            oy = off[None] * cny[:, 0, :, None]
-            oz = off[None] * cnz[:, 0, :, None]
-            ay = py[i][:, None] - cy[k, j]  # P - chord point
-            az = pz[i][:, None] - cz[k, j]
-            by = ay - oy[k, j]  # P - arc point
-            bz = az - oz[k, j]
-            ra2 = ay * ay + az * az
-            rb2 = by * by + bz * bz
-            wgn = wg[j]  # (the weights of each near pair's panel, gathered once)
+            tny = np.broadcast_to(tys, (4, 1, n)).reshape(-1)[kj]
+            tnz = np.broadcast_to(tzs, (4, 1, n)).reshape(-1)[kj]
+            nny = np.broadcast_to(cny, (4, 1, n)).reshape(-1)[kj]
+            nnz = np.broadcast_to(cnz, (4, 1, n)).reshape(-1)[kj]
+            xi = dy0.reshape(-1)[q] * tny + dz0.reshape(-1)[q] * tnz
+            eta = rn.reshape(-1)[q]
+            xs = xi[:, None] - sg[j]  # (near pairs, 16)
+            x2 = xs * xs
+            es = eta[:, None] - off[j]
+            ra2 = x2 + (eta * eta)[:, None]  # P - chord point
+            rb2 = x2 + es * es  # P - arc point
+            wgn = wg[j]
             wjn = wj[j]
             wa = wgn / ra2
             wb = wjn / rb2
-            val[k, i, j] += 0.5 * np.sum(wjn * np.log(rb2) - wgn * np.log(ra2), axis=1)
-            gy[k, i, j] += np.sum(wb * by - wa * ay, axis=1)
-            gz[k, i, j] += np.sum(wb * bz - wa * az, axis=1)
+            gxi = np.einsum("pg,pg->p", wb - wa, xs)
+            geta = np.einsum("pg,pg->p", wb, es) - eta * np.sum(wa, axis=1)
+            dv = np.einsum("pg,pg->p", wjn, np.log(rb2)) - np.einsum("pg,pg->p", wgn, np.log(ra2))
+            val.reshape(-1)[q] += 0.5 * dv
+            gy.reshape(-1)[q] += gxi * tny + geta * nny
+            gz.reshape(-1)[q] += gxi * tnz + geta * nnz
     # copies with the image weight w = -1 (ln r1 - ln r2), panel plus (s = +1) or minus its mirror
     pd = val[0] - val[1]
     pm = val[2] - val[3]
