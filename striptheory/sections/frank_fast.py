@@ -33,7 +33,6 @@ from numba.extending import intrinsic
 
 from striptheory.sections.green import (
     _LEVEL_SCALE,
-    EULER_GAMMA,
     FAST_CELLS,
     FAST_LEVEL_MAX,
     FAST_LEVEL_MIN,
@@ -238,45 +237,16 @@ def rankine_hull_both(vy, vz, curv):
     pz = 0.5 * (vz[:-1] + vz[1:]) + sag * fnz
     sy = _IMAGES[:, 0, None, None]  # (4, 1, 1)
     sz = _IMAGES[:, 1, None, None]
-    tys = sy * ty  # (4, 1, n): tangent of the reflected panel
+    # P - V for every copy, field point and vertex: (4, n, n + 1)
+    ry = py[None, :, None] - sy * vy[None, None, :]
+    rz = pz[None, :, None] - sz * vz[None, None, :]
+    lr = np.log(ry * ry + rz * rz)
+    # flat segments (rankine_segment): tangent of the reflected panel, local coordinates of P
+    tys = sy * ty  # (4, 1, n)
     tzs = sz * tz
-    # P - V for every copy, field point and vertex, (4, n, n + 1): the y parts for s_y = +1 (copies 0, 1)
-    # and -1 (2, 3), the z parts for s_z = +1 (0, 2) and -1 (1, 3); each product of a part with the
-    # tangent once, the four copies from them by exact sign changes (the same numbers as per copy)
-    ryp = py[:, None] - vy
-    rym = py[:, None] + vy
-    rzp = pz[:, None] - vz
-    rzm = pz[:, None] + vz
-    yp2 = ryp * ryp
-    ym2 = rym * rym
-    zp2 = rzp * rzp
-    zm2 = rzm * rzm
-    lr = np.empty((4, n, n + 1))
-    np.add(yp2, zp2, out=lr[0])
-    np.add(yp2, zm2, out=lr[1])
-    np.add(ym2, zp2, out=lr[2])
-    np.add(ym2, zm2, out=lr[3])
-    np.log(lr, out=lr)
-    # flat segments (rankine_segment): local coordinates of P, u1 along and h across the panel
-    ryp = ryp[:, :-1]
-    rym = rym[:, :-1]
-    rzp = rzp[:, :-1]
-    rzm = rzm[:, :-1]
-    a_p, a_m, b_p, b_m = ryp * ty, rym * ty, rzp * tz, rzm * tz
-    c_p, c_m, d_p, d_m = rzp * ty, rzm * ty, ryp * tz, rym * tz
-    u1 = np.empty((4, n, n))
-    np.add(a_p, b_p, out=u1[0])
-    np.subtract(a_p, b_m, out=u1[1])
-    np.subtract(b_p, a_m, out=u1[2])
-    np.add(a_m, b_m, out=u1[3])
-    np.negative(u1[3], out=u1[3])
-    h = np.empty((4, n, n))
-    np.subtract(c_p, d_p, out=h[0])
-    np.add(c_m, d_p, out=h[1])
-    np.add(c_p, d_m, out=h[2])
-    np.negative(h[2], out=h[2])
-    np.subtract(d_m, c_m, out=h[3])
+    u1 = ry[:, :, :-1] * tys + rz[:, :, :-1] * tzs
     u2 = u1 - ln
+    h = rz[:, :, :-1] * tys - ry[:, :, :-1] * tzs
     lr1 = lr[:, :, :-1]
     lr2 = lr[:, :, 1:]
     # the subtended angle from (P - V_a) to (P - V_b): atan2 of their cross product L h and their dot
@@ -528,12 +498,6 @@ def _expe1_pair(x1, y1, x2, y2, tflat):
     return True, g1r, (-g1i if lo1 else g1i), g2r, (-g2i if lo2 else g2i)
 
 
-#: Below the table, max(-Re W, |Im W|) < 2^FAST_LEVEL_MIN (|W| < 0.0056): the power series of E1 in
-#: :func:`_vertex_values` with this many terms (the next one is < 1e-17 of E1 there).
-_SMALL_W = math.ldexp(1.0, FAST_LEVEL_MIN)
-_SMALL_TERMS = 5
-
-
 @njit(cache=True, fastmath={"contract"}, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def _vertex_values(kk, ep, ev, wre, wim, tflat, fdr, fdi, fmr, fmi):
     """F(K w) = exp(K w) E1(K w) + i pi sgn(Im w) exp(K w) (real and imaginary parts; sgn(0) = +1) at
@@ -578,30 +542,13 @@ def _vertex_values(kk, ep, ev, wre, wim, tflat, fdr, fdi, fmr, fmi):
                 e = ep * (ev[v].conjugate() if mirror else ev[v])
                 xq = -kk * wre[qs]
                 y = kk * wim[qs]
-                ya = abs(y)
-                if xq < _SMALL_W and ya < _SMALL_W:
-                    # below the table (|K w| < 2^FAST_LEVEL_MIN: the lowest wave numbers, where most
-                    # pairs are): exp(W) E1(W) = exp(W) (-gamma - Log W - sum_n (-W)^n / (n n!)), with
-                    # exp(W) = e known, in the upper half-plane (conjugated back below)
-                    eu = e if y >= 0.0 else e.conjugate()
-                    mw = complex(xq, -ya)  # -W
-                    term = mw
-                    acc = mw
-                    for t in range(2, _SMALL_TERMS + 1):
-                        term = term * mw / t
-                        acc += term / t
-                    g = eu * (-EULER_GAMMA - complex(0.5 * math.log(xq * xq + ya * ya), math.atan2(ya, -xq))
-                              - acc)
+                # the pair was off the table if either point was: this one may be on it
+                ok, gr, gi, _, _ = _expe1_pair(xq, y, xq, y, tflat)
+                if not ok:
+                    # Re W <= 0 (the setup checks it); W = 0 (a field point on a vertex) cannot occur
+                    g = expe1_left_off_table(xq, abs(y))
                     gr = g.real
                     gi = -g.imag if y < 0.0 else g.imag
-                else:
-                    # the pair was off the table if either point was: this one may be on it
-                    ok, gr, gi, _, _ = _expe1_pair(xq, y, xq, y, tflat)
-                    if not ok:
-                        # Re W <= 0 (the setup checks it); W = 0 (a field point on a vertex) cannot occur
-                        g = expe1_left_off_table(xq, ya)
-                        gr = g.real
-                        gi = -g.imag if y < 0.0 else g.imag
                 sg = math.pi if wim[qs] >= 0.0 else -math.pi
                 fr[v] = gr - sg * e.imag
                 fi[v] = gi + sg * e.real
