@@ -140,18 +140,22 @@ def _node_errors_all(sections: list) -> list[np.ndarray]:
     return out
 
 
-def _new_node_errors(h, m) -> np.ndarray:
-    """Estimated spline error at the new nodes of ``m`` (solved at midpoints between nodes of ``h``):
-    the deviation there of the spline through the nodes of ``h``, divided by :data:`CUBIC_RATIO` (the
-    halved spacing around them), as a fraction of each curve's peak over both (0 for a null section)."""
-    if h.info.get("null_section"):
-        return np.zeros(m.omega.size)
-    s = np.sqrt(h.omega)
-    at = np.sqrt(m.omega)
-    both_h = np.stack([h.added_mass, h.damping], axis=1)
-    both_m = np.stack([m.added_mass, m.damping], axis=1)
-    sub = np.tensordot(_spline_matrix(s, at), both_h, axes=1)
-    return _curve_deviation(both_m, sub, np.concatenate((both_h, both_m))) / CUBIC_RATIO
+def _new_node_errors(hs: list, ms: list) -> list[np.ndarray]:
+    """Estimated spline error at the new nodes of each ``ms[c]`` (solved at midpoints between the nodes
+    of ``hs[c]``; all ``hs`` on the same nodes, all ``ms`` on the same new ones): the deviation there of
+    the spline through the nodes of ``hs[c]``, divided by :data:`CUBIC_RATIO` (the halved spacing around
+    them), as a fraction of each curve's peak over both (0 for a null section); one spline matrix."""
+    mat = _spline_matrix(np.sqrt(hs[0].omega), np.sqrt(ms[0].omega))
+    out = []
+    for h, m in zip(hs, ms, strict=True):
+        if h.info.get("null_section"):
+            out.append(np.zeros(m.omega.size))
+            continue
+        both_h = np.stack([h.added_mass, h.damping], axis=1)
+        both_m = np.stack([m.added_mass, m.damping], axis=1)
+        sub = np.tensordot(mat, both_h, axes=1)
+        out.append(_curve_deviation(both_m, sub, np.concatenate((both_h, both_m))) / CUBIC_RATIO)
+    return out
 
 
 def _bisected(sc: np.ndarray, errs: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray]:
@@ -289,10 +293,10 @@ def spline_section_solver(solver: Callable, n_solve: int = N_SECTION_SOLVES, tol
                 top = [] if reuse else [sc[-1]]
                 extra = level_solver([contours[i] for i in group], np.append(mid, top) ** 2)
                 solves += len(group) * (mid.size + len(top))
-                for i, m in zip(group, extra, strict=True):
-                    m = _first_n(m, mid.size)
+                extra = [_first_n(m, mid.size) for m in extra]
+                for i, m, est in zip(group, extra, _new_node_errors([level[i] for i in group], extra),
+                                     strict=True):
                     old_errs = np.where(node_errs[i] > tol, 0.0, node_errs[i])  # those nodes: resolved
-                    est = _new_node_errors(level[i], m)
                     # the spline's deviation at the new nodes was estimated (before they were solved) by
                     # their parents' estimates; more than twice that (deviations falling by less than 4
                     # per halving, against 8-16 for a smooth curve): not smooth, the full grid (below)
