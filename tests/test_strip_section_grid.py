@@ -255,3 +255,41 @@ def test_refinement_with_kept_setups_is_bit_identical_to_solving_afresh():
     for a, b in zip(kept, fresh, strict=True):
         for name in ("omega", "added_mass", "damping", "potential", "added_mass_inf"):
             assert np.array_equal(getattr(a, name), getattr(b, name)), name
+
+
+def test_local_refinement_adds_nodes_only_near_a_bump_and_holds_the_tolerance():
+    """A smooth but narrow bump in one section's heave damping (+50 %, a Gaussian in sqrt(omega) of width
+    1.2 node spacings of the first level): the estimate of the 21-node spline exceeds the tolerance
+    there, so that section is refined; the new nodes must lie next to the bump only (fewer than the 20
+    midpoints of a whole halving), and the splined curves must be within the tolerance of the closed
+    form evaluated on the grid (the reference). The other sections, smooth, stay on the 21 nodes."""
+    grid = np.linspace(np.sqrt(0.1), np.sqrt(2.0), 80) ** 2  # (no section starts on 41 nodes)
+    s0, s1 = np.sqrt(grid[0]), np.sqrt(grid[-1])
+    centre, width = s0 + 0.45 * (s1 - s0), 0.06 * (s1 - s0)  # first-level spacing 0.05 (s1 - s0)
+
+    def bumped(contours, omega, rho, g):
+        out = analytic_solver(contours, omega, rho, g)
+        bump = 1.0 + 0.5 * np.exp(-(((np.sqrt(omega) - centre) / width) ** 2))
+        for c, h in zip(contours, out, strict=True):
+            if c is target:
+                h.damping[:, 1, 1] *= bump
+        return out
+
+    contours = _contours()
+    target = contours[2]
+    record: dict = {}
+    out = spline_section_solver(bumped, record=record)(contours, grid, RHO, G)
+    direct = bumped(contours, grid, RHO, G)
+    assert record["fallback_sections"] == 0 and record["refined_sections"] == 1
+    nodes = np.sqrt(out[2].info["spline_from_omega"])
+    first = np.linspace(s0, s1, N_SECTION_SOLVES)
+    added = np.setdiff1d(np.round(nodes, 12), np.round(first, 12))
+    assert 0 < added.size < N_SECTION_SOLVES - 1
+    assert np.all(np.abs(added - centre) < 4.0 * width), (added - centre) / width
+    assert all(h.info["spline_from_omega"].size == N_SECTION_SOLVES for i, h in enumerate(out) if i != 2)
+    for s, d in zip(out, direct, strict=True):
+        for key in ("added_mass", "damping"):
+            for k, j in ((0, 0), (1, 1), (2, 2), (0, 2)):
+                ref = getattr(d, key)[:, k, j]
+                err = np.max(np.abs(getattr(s, key)[:, k, j] - ref)) / np.max(np.abs(ref))
+                assert err <= SPLINE_TOLERANCE, (key, k, j, err)
