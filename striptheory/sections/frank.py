@@ -566,7 +566,9 @@ def solve_frank(
     amp[:, :, 0] = kk[:, None] * hplus
     amp[:, :, 1] = kk[:, None] * hplus * parity[None, :]
     ys, zs, ls, nfull = _full_panels(panels, nrm, length)
-    potential = np.concatenate([phi_port[:, :, ::-1] * parity[None, :, None], phi_port], axis=2)
+    potential = np.empty((n_w, 3, 2 * panels.n), dtype=complex)  # starboard (mirrored), then port
+    np.multiply(phi_port[:, :, ::-1], parity[None, :, None], out=potential[:, :, :panels.n])
+    potential[:, :, panels.n:] = phi_port
     return SectionHydrodynamics(
         omega=om,
         added_mass=added_mass,

@@ -607,9 +607,12 @@ def lid_weight(kk, lid_on, lid_full):
 def _real_solve(a, b):
     """``a^-1 b`` for a real matrix ``a`` and a real or complex ``b`` (n, m): one real LU for the real
     and imaginary parts side by side (a complex ``b`` would make numpy factor ``a`` as a complex
-    matrix, about four times the work)."""
+    matrix, about four times the work); a real result if ``b`` is real or has a zero imaginary part
+    (a real normal velocity: then the products with it stay real too)."""
     if not np.iscomplexobj(b):
         return np.linalg.solve(a, b)
+    if not np.any(b.imag):  # a real normal velocity (the radiation modes): its real part alone
+        return np.linalg.solve(a, b.real)
     m = b.shape[1]
     x = np.linalg.solve(a, np.concatenate((b.real, b.imag), axis=1))
     return x[:, :m] + 1j * x[:, m:]
@@ -630,8 +633,8 @@ def frank_fast_setup(vy, vz, curv, lid_y, rhs_s0, rhs_a0):
     nl = lid_y.size - 1
     nf = n + nl  # field points = unknowns with the lid
     prank_s, drank_s, prank_a, drank_a = rankine_hull_both(vy, vz, curv)
-    phi_inf_s = prank_s @ _real_solve(drank_s, rhs_s0)
-    phi_inf_a = prank_a @ _real_solve(drank_a, rhs_a0)
+    phi_inf_s = (prank_s @ _real_solve(drank_s, rhs_s0)).astype(np.complex128, copy=False)
+    phi_inf_a = (prank_a @ _real_solve(drank_a, rhs_a0)).astype(np.complex128, copy=False)
     # vertices (hull then lid), panels (first vertex, 1 / (dw/dl) of the direct and mirror panel)
     if nl > 0:
         gy_ = np.concatenate((vy, lid_y))
