@@ -152,9 +152,8 @@ def _curve_errors(a, d):
 def test_default_coarse_grid_holds_its_tolerance_against_every_frequency_solved(xi_top):
     """Every curve of every section within SPLINE_TOLERANCE (5e-3) of its peak and within the recorded
     estimate, against Frank solved at all 80 grid frequencies; the forward-speed grids of the PDStrip-sized
-    Series 60 case (xi up to 8: the semicircle splined from 21 nodes, the Lewis form refined locally, the
-    Series 60 section, nu = omega^2 max(B/2, T) / g above 12, started on 41) and of the Wigley III sweep
-    (xi up to 19: all started on 41)."""
+    Series 60 case (xi up to 8: the semicircle splined from 21 nodes, the Lewis form and the Series 60
+    section refined locally) and of the Wigley III sweep (xi up to 19)."""
     from striptheory.api import default_section_solver
 
     frank = default_section_solver("frank")
@@ -164,8 +163,8 @@ def test_default_coarse_grid_holds_its_tolerance_against_every_frequency_solved(
     splined = spline_section_solver(frank, record=record)(contours, grid, RHO, G)
     direct = frank(contours, grid, RHO, G)
     assert record["fallback_sections"] == 0  # all three splined
-    assert record["refined_sections"] == (1 if xi_top == 8.0 else 0)
-    assert record["section_solves"] < 0.55 * len(contours) * grid.size
+    assert record["refined_sections"] >= 1  # the Lewis form and the Series 60 section, refined locally
+    assert record["section_solves"] < 0.4 * len(contours) * grid.size  # (whole halvings: 0.43-0.51)
     for s, d in zip(splined, direct, strict=True):
         assert "spline_from_omega" in s.info
         errs = _curve_errors(s, d)
@@ -212,9 +211,9 @@ def test_series60_raos_with_the_default_coarse_grid_match_every_frequency_solved
         assert np.max(np.abs(r - r0)) <= 1e-3 * np.max(np.abs(r0)), dof
 
 
-def test_refined_and_started_fine_sections_agree_solved_together_or_apart():
-    """The three paths (splined from 21 nodes, refined locally, started on 41) in one call give the same
-    numbers as each section in its own call (as with the progress bar)."""
+def test_refined_and_splined_sections_agree_solved_together_or_apart():
+    """Both paths (splined from 21 nodes, refined locally) in one call give the same numbers as each
+    section in its own call (as with the progress bar)."""
     from striptheory.api import default_section_solver
 
     frank = default_section_solver("frank")
@@ -225,10 +224,9 @@ def test_refined_and_started_fine_sections_agree_solved_together_or_apart():
         a = spline_section_solver(frank)([c], grid, RHO, G)[0]
         assert np.array_equal(a.added_mass, t.added_mass) and np.array_equal(a.potential, t.potential)
         assert np.array_equal(a.info["spline_from_omega"], t.info["spline_from_omega"])
-    # splined from 21 nodes; refined locally (midpoints next to the nodes above the tolerance only);
-    # started on 41
+    # splined from 21 nodes; refined locally (midpoints next to the nodes above the tolerance only)
     sizes = [t.info["spline_from_omega"].size for t in together]
-    assert sizes[0] == 21 and 21 < sizes[1] < 41 and sizes[2] == 41, sizes
+    assert sizes[0] == 21 and all(21 < n < 41 for n in sizes[1:]), sizes
 
 
 def test_refinement_with_kept_setups_is_bit_identical_to_solving_afresh():

@@ -689,7 +689,7 @@ def frank_fast_setup(vy, vz, curv, lid_y, rhs_s0, rhs_a0):
 
 #: Wave numbers assembled by one call of :func:`_assemble_block` before :func:`_solve_block` solves them
 #: (four (B, n_f, n_f) real matrices: ~0.3 MB per 16 wave numbers at n_f = 48 unknowns).
-BLOCK = 8
+BLOCK = 16
 
 
 def frank_fast_frequencies(geometry, n, lid_on, lid_full, kks, rhs_s, rhs_a, table, lo, hi,

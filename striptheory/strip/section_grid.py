@@ -9,22 +9,29 @@ solved on ``n_solve`` nodes uniform in sqrt(omega) between the grid's end points
 grid by a not-a-knot cubic spline in sqrt(omega) (scipy ``CubicSpline``), the potentials with the same
 spline, so that the Haskind diffraction stays consistent with the radiation.
 
-Each section is refined on its own (nested, the solved nodes kept): if its estimated spline error
-(:func:`estimated_spline_error`) exceeds ``tol`` times the peak of any added-mass or damping curve
-(diagonal sway, heave, roll and sway-roll), the midpoints of its nodes are solved (``2 n - 1`` nodes),
-and so on while that stays below the grid size; a section still above ``tol`` is solved on the full
-grid. A section whose grid reaches above nu = omega^2 max(B/2, T) / g = :data:`NU_START_FINE` starts
-on the halved grid (``2 n - 1`` nodes) at once: measured, most such sections need it (Wigley III sweep,
-nu up to 24: all 39; Series 60 with the grid stretched to xi 12: 31 of 41), and a solve call on 20 more
-nodes costs more than those nodes in a call on 41. The choice depends on the section and the grid only,
-so a section's coefficients do not depend on which sections are solved together (with or without the
-progress bar).
+Each section is refined on its own and locally (nested, the solved nodes kept). The estimate is kept
+per node: after the first level, at each node that the spline through every 2nd node skips (below). Where
+it exceeds ``tol`` times the peak of any added-mass or damping curve (diagonal sway, heave, roll and
+sway-roll), the two intervals next to that node are halved: their midpoints are solved, and their
+estimates are the deviations there of the spline through the nodes before, divided by
+:data:`CUBIC_RATIO` (the halved spacing around them); and so on while the nodes stay fewer than the
+grid points. On the PDStrip-sized Series 60 case 7 of 41 sections are refined, by 2-4 midpoints each
+where a whole halving solved 20 (1001 -> 887 section-frequency solves; the measured errors unchanged,
+2.3e-3). Deviations at the new nodes of more than twice their parents' estimates (falling by less
+than 4 per halving, against 8-16 for a smooth curve: a kink or an unresolved feature) send the
+section to the full grid, as does an estimate still above ``tol``.
+Every section starts on the ``n_solve`` nodes: until the refinement was local, a section whose grid
+reached above nu = omega^2 max(B/2, T) / g = 12 started on the halved grid (41 nodes), because such
+sections needed all 20 midpoints anyway; refined locally they need fewer (Wigley III sweep: 1599 ->
+1135 section-frequency solves, the measured errors 9.1e-4 -> 9.8e-4 of the peaks). The choices depend
+on the section and the grid only, so a section's coefficients do not depend on which sections are
+solved together (with or without the progress bar).
 
 A solver marked ``reuses_setups`` (the package's Frank solver, :func:`striptheory.api.default_section_solver`)
 is called with a ``setups`` dict, in which it keeps each section's frequency-independent work (panels,
 Rankine matrices, pair data: ~2 ms a section at 90 panels) from the first level to the refinements; the
 entries of the sections that need no (further) refinement are dropped as soon as that is known, and the
-dict is gone when the call returns. The refinement then solves the midpoints only: another solver is
+dict is gone when the call returns. The refinement then solves the new nodes only: another solver is
 given the first level's top frequency as well, so that it sees the same highest wave number (Frank
 sizes its lid by it). Both give the same numbers, bit for bit.
 
@@ -39,7 +46,7 @@ times over their estimate at 3e-4 of the peak).
 A higher-order interpolant (Floater-Hormann d = 3, AAA, Chebyshev polynomials, other node maps) was
 measured and not adopted: fewer solves only with the error known in advance (61-74 % of today's
 counts); with an estimate that brackets the measured errors, 77-83 % (docs/strip_theory.md).
-Measured errors of the default (21 nodes, then 41, tolerance 5e-3 of each curve's peak): Series 60
+Measured errors of the default (21 nodes, refined locally, tolerance 5e-3 of each curve's peak): Series 60
 PDStrip-sized grid 2.3e-3, Wigley III full sweep 8e-4, Series 60 at zero speed 4e-4 (of each curve's
 peak, largest over sections, curves and the potentials; tests/test_strip_section_grid.py).
 """
@@ -58,10 +65,6 @@ SPLINE_TOLERANCE = 5e-3
 #: ratio of the error of the spline through every 2nd node to that of the full spline, as measured on
 #: the section grids of practice (pre-asymptotic; a smooth curve's limit is 2^4 = 16): module docstring
 CUBIC_RATIO = 8.0
-#: a section whose grid reaches above this nu = omega^2 max(B/2, T) / g starts on 2 N - 1 nodes (cost only:
-#: measured, most such sections are refined anyway, and one solve call of 41 nodes is cheaper than
-#: two of 21 and 20 because each call repeats the frequency-independent work; module docstring)
-NU_START_FINE = 12.0
 _CURVES = ((0, 0), (1, 1), (2, 2), (0, 2))
 
 
@@ -228,8 +231,9 @@ def spline_section_solver(solver: Callable, n_solve: int = N_SECTION_SOLVES, tol
                           record: dict | None = None) -> Callable:
     """A section solver ``f(contours, omega, rho, g)`` that calls ``solver`` on ``n_solve`` frequencies
     uniform in sqrt(omega) between ``omega[0]`` and ``omega[-1]`` (``omega`` ascending), refines each
-    section whose estimated error exceeds ``tol`` by halving its spacing while it has fewer nodes than
-    ``omega``, solves the sections still above ``tol`` on ``omega`` itself, and splines the others to
+    section whose estimated error exceeds ``tol`` by halving its spacing next to the nodes above ``tol``
+    while it has fewer nodes than ``omega``, solves the sections still above ``tol`` (or not smooth) on
+    ``omega`` itself, and splines the others to
     ``omega`` (module docstring). Falls back to ``solver`` on ``omega`` when ``omega`` has no more than
     ``n_solve`` points. ``record`` (a dict) receives ``"solved_omega"`` (the first-level grid if any
     section was splined, else ``omega``), ``"spline_error"`` (the largest estimate of a splined section,
@@ -256,10 +260,7 @@ def spline_section_solver(solver: Callable, n_solve: int = N_SECTION_SOLVES, tol
         s = np.sqrt(omega)
         first = np.linspace(s[0], s[-1], n_solve)
         first[0], first[-1] = s[0], s[-1]
-        # the first level of each section: n_solve nodes, or 2 n_solve - 1 for a section whose grid
-        # reaches high in nu = omega^2 max(B/2, T) / g (it would be refined anyway: module docstring)
-        nodes = [_halved(first) if _start_fine(c, omega[-1], g) and 2 * n_solve - 1 < omega.size
-                 else first for c in contours]
+        nodes = [first] * len(contours)
         level: list = [None] * len(contours)
         solves = 0
         for size in sorted({n.size for n in nodes}):
@@ -320,18 +321,6 @@ def spline_section_solver(solver: Callable, n_solve: int = N_SECTION_SOLVES, tol
               refined=int(np.sum(refined & (np.array(errs) <= tol))), solves=solves)
         return out
     return solve
-
-
-def _halved(sc: np.ndarray) -> np.ndarray:
-    """Nodes ``sc`` with their midpoints: 2 n - 1 nodes."""
-    return _interleave(sc, 0.5 * (sc[1:] + sc[:-1]))
-
-
-def _start_fine(contour, omega_top: float, g: float) -> bool:
-    """Whether a section starts on the halved first-level grid: its grid reaches above
-    :data:`NU_START_FINE` in nu = omega^2 max(B/2, T) / g (module docstring)."""
-    size = max(float(getattr(contour, "half_breadth", 0.0)), float(getattr(contour, "draught", 0.0)))
-    return omega_top**2 * size / g > NU_START_FINE
 
 
 def _first_n(h, n: int):
