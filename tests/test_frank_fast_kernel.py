@@ -13,7 +13,7 @@ from scipy.special import exp1
 
 from striptheory.sections import frank
 from striptheory.sections.frank_fast import frank_fast_kernel, lid_weight, rankine_hull_both
-from striptheory.sections.green import expe1_fast_vec, expe1_table
+from striptheory.sections.green import FAST_LEVEL_MIN, expe1_fast_vec, expe1_table
 from striptheory.sections.lewis import lewis_contour
 
 TWO_PI = 2.0 * np.pi
@@ -165,7 +165,7 @@ def test_fast_kernel_where_the_real_part_of_the_system_is_singular():
     _assert_close(fast, ref, 1e-10)
 
 
-@pytest.mark.parametrize("scale", [1e-7, 1e-4, 3e-3, 0.2, 5.0, 100.0])
+@pytest.mark.parametrize("scale", [1e-7, 1e-4, 5e-4, 3e-3, 0.2, 5.0, 100.0])
 def test_kernel_expe1_against_scipy(scale):
     # the kernel's exp(W) E1(W) off its real-arithmetic pair path: green.expe1_fast (the table, the
     # series below it) in the left half-plane, both quadrants
@@ -173,7 +173,7 @@ def test_kernel_expe1_against_scipy(scale):
     z = scale * rng.uniform(0.3, 1.0, 400) * np.exp(1j * rng.uniform(np.pi / 2, 3 * np.pi / 2, 400))
     z = np.concatenate([z, -scale + 0j * z[:1], 1j * scale * np.ones(1), -1j * scale * np.ones(1)])
     ref = np.exp(z) * exp1(z)
-    tol = 1e-14 if scale < 2.0**-8 else 1e-9
+    tol = 1e-14 if scale < 2.0**FAST_LEVEL_MIN else 1e-9  # the series below the table
     assert np.max(np.abs(expe1_fast_vec(z) - ref) / np.abs(ref)) < tol
 
 

@@ -253,8 +253,11 @@ def e1_vec(z):
 # --------------------------------------------------------------------------------------------------
 #: Levels k of the table: level k serves max(-Re W, |Im W|) in [2^k, 2^(k+1)). The top level is
 #: limited by the forward Taylor recurrence, which amplifies rounding by about exp(|h|) (|h| <= 5.7 at
-#: k = 7); above it the asymptotic series with 8 terms is accurate to < 1e-16.
-FAST_LEVEL_MIN = -8
+#: k = 7); above it the asymptotic series with 8 terms is accurate to < 1e-16. The bottom level (-8
+#: until issue 19's seventh 2-D round) reaches down to |W| ~ 2^-12 so that the lowest section frequency
+#: of a strip-theory grid (K ~ 1e-3 1/m: most (field point, vertex) pairs of a section at |K w| < 2^-8)
+#: stays on the table: the series below it took ~4 times a table value there.
+FAST_LEVEL_MIN = -12
 FAST_LEVEL_MAX = 7
 #: Grid intervals per 2^k on each axis of a level (node spacing 2^k / FAST_CELLS), a power of two.
 FAST_CELL_BITS = 4
