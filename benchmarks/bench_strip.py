@@ -53,7 +53,7 @@ Measured (issue 19, h19fk, 2026-12-24 14:56-15:02, load 1.6-3.1 on the 2 shared 
 ``e9fee37`` and h19fk alternately, separate processes; local refinement of the section grid, no start
 on 41 nodes, table levels down to 2^-12; docs/sections_frank.md "Seventh round"): PDStrip-sized
 ``compute_rao`` warm (minimum of 12 calls, 4 pairs) 0.327 / 0.320 / 0.309 / 0.299 -> 0.262 / 0.311 /
-0.253 / 0.259 s; ``split`` (3 pairs) 2-D solve 0.322 / 0.290 / 0.299 -> 0.337 / 0.240 / 0.252 s (the
+0.259 / 0.253 s; ``split`` (3 pairs) 2-D solve 0.322 / 0.290 / 0.299 -> 0.337 / 0.240 / 0.252 s (the
 first pair disturbed), kernel 0.199 / 0.186 / 0.187 -> 0.195 / 0.140 / 0.145 s, 1001 -> 887
 section-frequency solves; full sweep (minimum of 6, 3 pairs) 0.515 / 0.496 / 0.487 -> 0.399 / 0.405 /
 0.400 s (1599 -> 1135 solves); compilation unchanged (the same compiled code but for one constant;
