@@ -143,12 +143,12 @@ def _node_errors_all(sections: list) -> list[np.ndarray]:
     return out
 
 
-def _new_node_errors(hs: list, ms: list) -> list[np.ndarray]:
+def _new_node_errors(hs: list, ms: list, mat: np.ndarray) -> list[np.ndarray]:
     """Estimated spline error at the new nodes of each ``ms[c]`` (solved at midpoints between the nodes
     of ``hs[c]``; all ``hs`` on the same nodes, all ``ms`` on the same new ones): the deviation there of
-    the spline through the nodes of ``hs[c]``, divided by :data:`CUBIC_RATIO` (the halved spacing around
-    them), as a fraction of each curve's peak over both (0 for a null section); one spline matrix."""
-    mat = _spline_matrix(np.sqrt(hs[0].omega), np.sqrt(ms[0].omega))
+    the spline through the nodes of ``hs[c]`` (``mat``: its matrix from those nodes to the new ones),
+    divided by :data:`CUBIC_RATIO` (the halved spacing around them), as a fraction of each curve's peak
+    over both (0 for a null section)."""
     out = []
     for h, m in zip(hs, ms, strict=True):
         if h.info.get("null_section"):
@@ -161,13 +161,14 @@ def _new_node_errors(hs: list, ms: list) -> list[np.ndarray]:
     return out
 
 
-def _bisected(sc: np.ndarray, errs: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray]:
+def _bisected(sc: np.ndarray, errs: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Midpoints of the intervals of the nodes ``sc`` next to a node whose estimate ``errs`` exceeds
-    ``tol`` (ascending), and for each the larger estimate of its two end nodes (its parents)."""
+    ``tol`` (ascending), for each the larger estimate of its two end nodes (its parents), and the mask
+    of those intervals."""
     e = np.where(errs > tol, errs, 0.0)
     parent = np.maximum(e[1:], e[:-1])  # interval (p - 1, p) or (p, p + 1) of a node p above tol
     cut = parent > 0.0
-    return 0.5 * (sc[1:] + sc[:-1])[cut], parent[cut]
+    return 0.5 * (sc[1:] + sc[:-1])[cut], parent[cut], cut
 
 
 def _merged(h, m):
@@ -286,17 +287,23 @@ def spline_section_solver(solver: Callable, n_solve: int = N_SECTION_SOLVES, tol
                     setups.pop(id(contours[i]), None)
             if not bad:
                 break
+            # the spline through a node set at all its midpoints, once per node set (the first
+            # refinement of every section starts from the same nodes); a group takes its rows
+            at_mid: dict = {}
             for key in dict.fromkeys(new[i][0].tobytes() + nodes[i].tobytes() for i in bad):
                 group = [i for i in bad if new[i][0].tobytes() + nodes[i].tobytes() == key]
-                sc, mid = nodes[group[0]], new[group[0]][0]
+                sc, mid, cut = nodes[group[0]], new[group[0]][0], new[group[0]][2]
+                if sc.tobytes() not in at_mid:
+                    at_mid[sc.tobytes()] = _spline_matrix(np.sqrt(level[group[0]].omega),
+                                                          np.sqrt((0.5 * (sc[1:] + sc[:-1])) ** 2))
                 # the solver must see the same highest wave number as on the first level (Frank sizes its
                 # lid by it): the kept set-up has it, otherwise the top frequency is solved again
                 top = [] if reuse else [sc[-1]]
                 extra = level_solver([contours[i] for i in group], np.append(mid, top) ** 2)
                 solves += len(group) * (mid.size + len(top))
                 extra = [_first_n(m, mid.size) for m in extra]
-                for i, m, est in zip(group, extra, _new_node_errors([level[i] for i in group], extra),
-                                     strict=True):
+                ests = _new_node_errors([level[i] for i in group], extra, at_mid[sc.tobytes()][cut])
+                for i, m, est in zip(group, extra, ests, strict=True):
                     old_errs = np.where(node_errs[i] > tol, 0.0, node_errs[i])  # those nodes: resolved
                     # the spline's deviation at the new nodes was estimated (before they were solved) by
                     # their parents' estimates; more than twice that (deviations falling by less than 4
