@@ -57,7 +57,7 @@ on 41 nodes, table levels down to 2^-12; docs/sections_frank.md "Seventh round")
 first pair disturbed), kernel 0.199 / 0.186 / 0.187 -> 0.195 / 0.140 / 0.145 s, 1001 -> 887
 section-frequency solves; full sweep (minimum of 6, 3 pairs) 0.515 / 0.496 / 0.487 -> 0.399 / 0.405 /
 0.400 s (1599 -> 1135 solves); compilation unchanged (the same compiled code but for one constant;
-12.5 / 11.4 -> 10.9 / 15.2 s under this load). RAOs within 4.2e-5 (PDStrip-sized) and 1.1e-4 (full
+10.58 / 10.11 -> 10.66 / 10.50 s at 15:12, load 1). RAOs within 4.2e-5 (PDStrip-sized) and 1.1e-4 (full
 sweep) of each mode's peak of main. Over 11 PDStrip-sized pairs the cut is 0.009-0.080 s, median
 0.046 s (median ratio 0.85; target of the round 0.065 s).
 """
