@@ -152,9 +152,8 @@ def _curve_errors(a, d):
 def test_default_coarse_grid_holds_its_tolerance_against_every_frequency_solved(xi_top):
     """Every curve of every section within SPLINE_TOLERANCE (5e-3) of its peak and within the recorded
     estimate, against Frank solved at all 80 grid frequencies; the forward-speed grids of the PDStrip-sized
-    Series 60 case (xi up to 8: the semicircle splined from 21 nodes, the Lewis form refined to 41, the
-    Series 60 section, nu = omega^2 max(B/2, T) / g above 12, started on 41) and of the Wigley III sweep
-    (xi up to 19: all started on 41)."""
+    Series 60 case (xi up to 8: the semicircle splined from 21 nodes, the Lewis form and the Series 60
+    section refined locally) and of the Wigley III sweep (xi up to 19)."""
     from striptheory.api import default_section_solver
 
     frank = default_section_solver("frank")
@@ -164,8 +163,8 @@ def test_default_coarse_grid_holds_its_tolerance_against_every_frequency_solved(
     splined = spline_section_solver(frank, record=record)(contours, grid, RHO, G)
     direct = frank(contours, grid, RHO, G)
     assert record["fallback_sections"] == 0  # all three splined
-    assert record["refined_sections"] == (1 if xi_top == 8.0 else 0)
-    assert record["section_solves"] < 0.55 * len(contours) * grid.size
+    assert record["refined_sections"] >= 1  # the Lewis form and the Series 60 section, refined locally
+    assert record["section_solves"] < 0.4 * len(contours) * grid.size  # (whole halvings: 0.43-0.51)
     for s, d in zip(splined, direct, strict=True):
         assert "spline_from_omega" in s.info
         errs = _curve_errors(s, d)
@@ -212,9 +211,9 @@ def test_series60_raos_with_the_default_coarse_grid_match_every_frequency_solved
         assert np.max(np.abs(r - r0)) <= 1e-3 * np.max(np.abs(r0)), dof
 
 
-def test_refined_and_started_fine_sections_agree_solved_together_or_apart():
-    """The three paths (splined from 21 nodes, refined to 41, started on 41) in one call give the same
-    numbers as each section in its own call (as with the progress bar)."""
+def test_refined_and_splined_sections_agree_solved_together_or_apart():
+    """Both paths (splined from 21 nodes, refined locally) in one call give the same numbers as each
+    section in its own call (as with the progress bar)."""
     from striptheory.api import default_section_solver
 
     frank = default_section_solver("frank")
@@ -225,7 +224,9 @@ def test_refined_and_started_fine_sections_agree_solved_together_or_apart():
         a = spline_section_solver(frank)([c], grid, RHO, G)[0]
         assert np.array_equal(a.added_mass, t.added_mass) and np.array_equal(a.potential, t.potential)
         assert np.array_equal(a.info["spline_from_omega"], t.info["spline_from_omega"])
-    assert [t.info["spline_from_omega"].size for t in together] == [21, 41, 41]
+    # splined from 21 nodes; refined locally (midpoints next to the nodes above the tolerance only)
+    sizes = [t.info["spline_from_omega"].size for t in together]
+    assert sizes[0] == 21 and all(21 < n < 41 for n in sizes[1:]), sizes
 
 
 def test_refinement_with_kept_setups_is_bit_identical_to_solving_afresh():
@@ -252,3 +253,41 @@ def test_refinement_with_kept_setups_is_bit_identical_to_solving_afresh():
     for a, b in zip(kept, fresh, strict=True):
         for name in ("omega", "added_mass", "damping", "potential", "added_mass_inf"):
             assert np.array_equal(getattr(a, name), getattr(b, name)), name
+
+
+def test_local_refinement_adds_nodes_only_near_a_bump_and_holds_the_tolerance():
+    """A smooth but narrow bump in one section's heave damping (+50 %, a Gaussian in sqrt(omega) of width
+    1.2 node spacings of the first level): the estimate of the 21-node spline exceeds the tolerance
+    there, so that section is refined; the new nodes must lie next to the bump only (fewer than the 20
+    midpoints of a whole halving), and the splined curves must be within the tolerance of the closed
+    form evaluated on the grid (the reference). The other sections, smooth, stay on the 21 nodes."""
+    grid = np.linspace(np.sqrt(0.1), np.sqrt(2.0), 80) ** 2  # (no section starts on 41 nodes)
+    s0, s1 = np.sqrt(grid[0]), np.sqrt(grid[-1])
+    centre, width = s0 + 0.45 * (s1 - s0), 0.06 * (s1 - s0)  # first-level spacing 0.05 (s1 - s0)
+
+    def bumped(contours, omega, rho, g):
+        out = analytic_solver(contours, omega, rho, g)
+        bump = 1.0 + 0.5 * np.exp(-(((np.sqrt(omega) - centre) / width) ** 2))
+        for c, h in zip(contours, out, strict=True):
+            if c is target:
+                h.damping[:, 1, 1] *= bump
+        return out
+
+    contours = _contours()
+    target = contours[2]
+    record: dict = {}
+    out = spline_section_solver(bumped, record=record)(contours, grid, RHO, G)
+    direct = bumped(contours, grid, RHO, G)
+    assert record["fallback_sections"] == 0 and record["refined_sections"] == 1
+    nodes = np.sqrt(out[2].info["spline_from_omega"])
+    first = np.linspace(s0, s1, N_SECTION_SOLVES)
+    added = np.setdiff1d(np.round(nodes, 12), np.round(first, 12))
+    assert 0 < added.size < N_SECTION_SOLVES - 1
+    assert np.all(np.abs(added - centre) < 4.0 * width), (added - centre) / width
+    assert all(h.info["spline_from_omega"].size == N_SECTION_SOLVES for i, h in enumerate(out) if i != 2)
+    for s, d in zip(out, direct, strict=True):
+        for key in ("added_mass", "damping"):
+            for k, j in ((0, 0), (1, 1), (2, 2), (0, 2)):
+                ref = getattr(d, key)[:, k, j]
+                err = np.max(np.abs(getattr(s, key)[:, k, j] - ref)) / np.max(np.abs(ref))
+                assert err <= SPLINE_TOLERANCE, (key, k, j, err)

@@ -9,22 +9,29 @@ solved on ``n_solve`` nodes uniform in sqrt(omega) between the grid's end points
 grid by a not-a-knot cubic spline in sqrt(omega) (:func:`striptheory.cubic.not_a_knot_matrix`), the
 potentials with the same spline, so that the Haskind diffraction stays consistent with the radiation.
 
-Each section is refined on its own (nested, the solved nodes kept): if its estimated spline error
-(:func:`estimated_spline_error`) exceeds ``tol`` times the peak of any added-mass or damping curve
-(diagonal sway, heave, roll and sway-roll), the midpoints of its nodes are solved (``2 n - 1`` nodes),
-and so on while that stays below the grid size; a section still above ``tol`` is solved on the full
-grid. A section whose grid reaches above nu = omega^2 max(B/2, T) / g = :data:`NU_START_FINE` starts
-on the halved grid (``2 n - 1`` nodes) at once: measured, most such sections need it (Wigley III sweep,
-nu up to 24: all 39; Series 60 with the grid stretched to xi 12: 31 of 41), and a solve call on 20 more
-nodes costs more than those nodes in a call on 41. The choice depends on the section and the grid only,
-so a section's coefficients do not depend on which sections are solved together (with or without the
-progress bar).
+Each section is refined on its own and locally (nested, the solved nodes kept). The estimate is kept
+per node: after the first level, at each node that the spline through every 2nd node skips (below). Where
+it exceeds ``tol`` times the peak of any added-mass or damping curve (diagonal sway, heave, roll and
+sway-roll), the two intervals next to that node are halved: their midpoints are solved, and their
+estimates are the deviations there of the spline through the nodes before, divided by
+:data:`CUBIC_RATIO` (the halved spacing around them); and so on while the nodes stay fewer than the
+grid points. On the PDStrip-sized Series 60 case 7 of 41 sections are refined, by 2-4 midpoints each
+where a whole halving solved 20 (1001 -> 887 section-frequency solves; the measured errors unchanged,
+2.3e-3). Deviations at the new nodes of more than twice their parents' estimates (falling by less
+than 4 per halving, against 8-16 for a smooth curve: a kink or an unresolved feature) send the
+section to the full grid, as does an estimate still above ``tol``.
+Every section starts on the ``n_solve`` nodes: until the refinement was local, a section whose grid
+reached above nu = omega^2 max(B/2, T) / g = 12 started on the halved grid (41 nodes), because such
+sections needed all 20 midpoints anyway; refined locally they need fewer (Wigley III sweep: 1599 ->
+1135 section-frequency solves, the measured errors 9.1e-4 -> 9.8e-4 of the peaks). The choices depend
+on the section and the grid only, so a section's coefficients do not depend on which sections are
+solved together (with or without the progress bar).
 
 A solver marked ``reuses_setups`` (the package's Frank solver, :func:`striptheory.api.default_section_solver`)
 is called with a ``setups`` dict, in which it keeps each section's frequency-independent work (panels,
 Rankine matrices, pair data: ~2 ms a section at 90 panels) from the first level to the refinements; the
 entries of the sections that need no (further) refinement are dropped as soon as that is known, and the
-dict is gone when the call returns. The refinement then solves the midpoints only: another solver is
+dict is gone when the call returns. The refinement then solves the new nodes only: another solver is
 given the first level's top frequency as well, so that it sees the same highest wave number (Frank
 sizes its lid by it). Both give the same numbers, bit for bit.
 
@@ -39,7 +46,7 @@ times over their estimate at 3e-4 of the peak).
 A higher-order interpolant (Floater-Hormann d = 3, AAA, Chebyshev polynomials, other node maps) was
 measured and not adopted: fewer solves only with the error known in advance (61-74 % of today's
 counts); with an estimate that brackets the measured errors, 77-83 % (docs/strip_theory.md).
-Measured errors of the default (21 nodes, then 41, tolerance 5e-3 of each curve's peak): Series 60
+Measured errors of the default (21 nodes, refined locally, tolerance 5e-3 of each curve's peak): Series 60
 PDStrip-sized grid 2.3e-3, Wigley III full sweep 8e-4, Series 60 at zero speed 4e-4 (of each curve's
 peak, largest over sections, curves and the potentials; tests/test_strip_section_grid.py).
 """
@@ -60,10 +67,6 @@ SPLINE_TOLERANCE = 5e-3
 #: ratio of the error of the spline through every 2nd node to that of the full spline, as measured on
 #: the section grids of practice (pre-asymptotic; a smooth curve's limit is 2^4 = 16): module docstring
 CUBIC_RATIO = 8.0
-#: a section whose grid reaches above this nu = omega^2 max(B/2, T) / g starts on 2 N - 1 nodes (cost only:
-#: measured, most such sections are refined anyway, and one solve call of 41 nodes is cheaper than
-#: two of 21 and 20 because each call repeats the frequency-independent work; module docstring)
-NU_START_FINE = 12.0
 _CURVES = ((0, 0), (1, 1), (2, 2), (0, 2))
 
 
@@ -92,20 +95,6 @@ def estimated_spline_error(s: np.ndarray, values: np.ndarray) -> float:
     return float(np.max(_skip_error(s, values, 2))) / CUBIC_RATIO
 
 
-def _section_errors(sections: list) -> list[float]:
-    """Estimated spline error of each solved section (0 for a null section); the sections solved on the
-    same nodes share one spline (added mass and damping of all of them stacked)."""
-    errs = [0.0] * len(sections)
-    for group in _same_nodes(sections):
-        s = np.sqrt(sections[group[0]].omega)
-        both = np.stack([np.stack([sections[i].added_mass, sections[i].damping], axis=1) for i in group],
-                        axis=1)
-        est = np.max(_skip_error(s, both, 2), axis=-1) / CUBIC_RATIO       # (len(group), 2)
-        for i, e in zip(group, est, strict=True):
-            errs[i] = 0.0 if sections[i].info.get("null_section") else float(max(e[0], e[1]))
-    return errs
-
-
 def _same_nodes(sections: list) -> list[list[int]]:
     """Indices of ``sections`` grouped by identical frequency nodes (first appearance order)."""
     groups: dict[bytes, list[int]] = {}
@@ -121,14 +110,80 @@ def _interleave(coarse: np.ndarray, mid: np.ndarray) -> np.ndarray:
     return out
 
 
-def _refined(h, m):
-    """Section ``h`` (solved on n nodes) with the solution ``m`` on its n - 1 midpoints merged in."""
+def _curve_deviation(values_at, sub, peak_values) -> np.ndarray:
+    """Per node (axis 0 of ``values_at``, (m, ..., 2, 3, 3): added mass and damping, any batch axes
+    between): the largest deviation of ``sub`` (the spline's values there) from ``values_at`` over the
+    curves of :data:`_CURVES`, each as a fraction of its peak over axis 0 of ``peak_values`` (0 for a
+    zero curve); result (m, ...)."""
+    out = np.zeros(values_at.shape[:-3])
+    for k, j in _CURVES:
+        peak = np.max(np.abs(peak_values[..., k, j]), axis=0)  # (..., 2)
+        inv = np.where(peak > 0, 1.0 / np.where(peak > 0, peak, 1.0), 0.0)
+        out = np.maximum(out, np.max(np.abs(sub[..., k, j] - values_at[..., k, j]) * inv, axis=-1))
+    return out
+
+
+def _node_errors_all(sections: list) -> list[np.ndarray]:
+    """Per solved section (odd number of nodes): the estimated spline error at each node, as a fraction
+    of each curve's peak (largest over the curves of :data:`_CURVES`): at the skipped nodes of the
+    spline through every 2nd node, their deviation divided by :data:`CUBIC_RATIO`; 0 at the others and
+    for a null section. The sections on the same nodes share one spline (their arrays stacked)."""
+    out: list = [None] * len(sections)
+    for group in _same_nodes(sections):
+        s = np.sqrt(sections[group[0]].omega)
+        keep = np.arange(0, s.size, 2)
+        skip = np.arange(1, s.size, 2)
+        both = np.stack([np.stack([sections[i].added_mass, sections[i].damping], axis=1) for i in group],
+                        axis=1)  # (n, sections, 2, 3, 3)
+        sub = np.tensordot(_spline_matrix(s[keep], s[skip]), both[keep], axes=1)
+        dev = _curve_deviation(both[skip], sub, both) / CUBIC_RATIO  # (skipped, sections)
+        for c, i in enumerate(group):
+            e = np.zeros(s.size)
+            if not sections[i].info.get("null_section"):
+                e[skip] = dev[:, c]
+            out[i] = e
+    return out
+
+
+def _new_node_errors(hs: list, ms: list, mat: np.ndarray) -> list[np.ndarray]:
+    """Estimated spline error at the new nodes of each ``ms[c]`` (solved at midpoints between the nodes
+    of ``hs[c]``; all ``hs`` on the same nodes, all ``ms`` on the same new ones): the deviation there of
+    the spline through the nodes of ``hs[c]`` (``mat``: its matrix from those nodes to the new ones),
+    divided by :data:`CUBIC_RATIO` (the halved spacing around them), as a fraction of each curve's peak
+    over both (0 for a null section)."""
+    out = []
+    for h, m in zip(hs, ms, strict=True):
+        if h.info.get("null_section"):
+            out.append(np.zeros(m.omega.size))
+            continue
+        both_h = np.stack([h.added_mass, h.damping], axis=1)
+        both_m = np.stack([m.added_mass, m.damping], axis=1)
+        sub = np.tensordot(mat, both_h, axes=1)
+        out.append(_curve_deviation(both_m, sub, np.concatenate((both_h, both_m))) / CUBIC_RATIO)
+    return out
+
+
+def _bisected(sc: np.ndarray, errs: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Midpoints of the intervals of the nodes ``sc`` next to a node whose estimate ``errs`` exceeds
+    ``tol`` (ascending), for each the larger estimate of its two end nodes (its parents), and the mask
+    of those intervals."""
+    e = np.where(errs > tol, errs, 0.0)
+    parent = np.maximum(e[1:], e[:-1])  # interval (p - 1, p) or (p, p + 1) of a node p above tol
+    cut = parent > 0.0
+    return 0.5 * (sc[1:] + sc[:-1])[cut], parent[cut], cut
+
+
+def _merged(h, m):
+    """Section ``h`` with the solution ``m`` at further frequencies merged in (ascending), and the order
+    that sorts ``h``'s then ``m``'s frequencies."""
     n = h.omega.size
+    omega = np.concatenate((h.omega, m.omega))
+    order = np.argsort(omega, kind="stable")
     info = {k: v for k, v in h.info.items() if not (isinstance(v, np.ndarray) and v.ndim and v.shape[0] == n)}
-    return dataclasses.replace(h, omega=_interleave(h.omega, m.omega),
-                               added_mass=_interleave(h.added_mass, m.added_mass),
-                               damping=_interleave(h.damping, m.damping),
-                               potential=_interleave(h.potential, m.potential), info=info)
+    return dataclasses.replace(h, omega=omega[order],
+                               added_mass=np.concatenate((h.added_mass, m.added_mass))[order],
+                               damping=np.concatenate((h.damping, m.damping))[order],
+                               potential=np.concatenate((h.potential, m.potential))[order], info=info), order
 
 
 def _splined_all(sections: list, omega: np.ndarray) -> list:
@@ -179,8 +234,9 @@ def spline_section_solver(solver: Callable, n_solve: int = N_SECTION_SOLVES, tol
                           record: dict | None = None) -> Callable:
     """A section solver ``f(contours, omega, rho, g)`` that calls ``solver`` on ``n_solve`` frequencies
     uniform in sqrt(omega) between ``omega[0]`` and ``omega[-1]`` (``omega`` ascending), refines each
-    section whose estimated error exceeds ``tol`` by halving its spacing while it has fewer nodes than
-    ``omega``, solves the sections still above ``tol`` on ``omega`` itself, and splines the others to
+    section whose estimated error exceeds ``tol`` by halving its spacing next to the nodes above ``tol``
+    while it has fewer nodes than ``omega``, solves the sections still above ``tol`` (or not smooth) on
+    ``omega`` itself, and splines the others to
     ``omega`` (module docstring). Falls back to ``solver`` on ``omega`` when ``omega`` has no more than
     ``n_solve`` points. ``record`` (a dict) receives ``"solved_omega"`` (the first-level grid if any
     section was splined, else ``omega``), ``"spline_error"`` (the largest estimate of a splined section,
@@ -207,10 +263,7 @@ def spline_section_solver(solver: Callable, n_solve: int = N_SECTION_SOLVES, tol
         s = np.sqrt(omega)
         first = np.linspace(s[0], s[-1], n_solve)
         first[0], first[-1] = s[0], s[-1]
-        # the first level of each section: n_solve nodes, or 2 n_solve - 1 for a section whose grid
-        # reaches high in nu = omega^2 max(B/2, T) / g (it would be refined anyway: module docstring)
-        nodes = [_halved(first) if _start_fine(c, omega[-1], g) and 2 * n_solve - 1 < omega.size
-                 else first for c in contours]
+        nodes = [first] * len(contours)
         level: list = [None] * len(contours)
         solves = 0
         for size in sorted({n.size for n in nodes}):
@@ -219,31 +272,50 @@ def spline_section_solver(solver: Callable, n_solve: int = N_SECTION_SOLVES, tol
                             strict=True):
                 level[i] = h
             solves += len(group) * size
-        errs = _section_errors(level)
+        # per node: the estimated error of the spline near it (the first level: the skipped nodes)
+        node_errs = _node_errors_all(level)
+        errs = [float(np.max(e)) if e.size else 0.0 for e in node_errs]
         first_errs = list(errs)
         refined = np.zeros(len(level), dtype=bool)
+        rough = np.zeros(len(level), dtype=bool)
         while True:
-            bad = [i for i, e in enumerate(errs) if e > tol and 2 * nodes[i].size - 1 < omega.size]
+            # the intervals next to each node whose estimate exceeds tol are halved (local refinement),
+            # unless that would reach the grid size (then the full grid, below)
+            new = [_bisected(nodes[i], node_errs[i], tol) if errs[i] > tol and not rough[i] else None
+                   for i in range(len(contours))]
+            bad = [i for i, m in enumerate(new) if m is not None and nodes[i].size + m[0].size < omega.size]
             if setups:
                 for i in set(range(len(contours))) - set(bad):  # done with: free its set-up
                     setups.pop(id(contours[i]), None)
             if not bad:
                 break
-            for size in sorted({nodes[i].size for i in bad}):
-                group = [i for i in bad if nodes[i].size == size]
-                sc = nodes[group[0]]
-                mid = 0.5 * (sc[1:] + sc[:-1])
+            # the spline through a node set at all its midpoints, once per node set (the first
+            # refinement of every section starts from the same nodes); a group takes its rows
+            at_mid: dict = {}
+            for key in dict.fromkeys(new[i][0].tobytes() + nodes[i].tobytes() for i in bad):
+                group = [i for i in bad if new[i][0].tobytes() + nodes[i].tobytes() == key]
+                sc, mid, cut = nodes[group[0]], new[group[0]][0], new[group[0]][2]
+                if sc.tobytes() not in at_mid:
+                    at_mid[sc.tobytes()] = _spline_matrix(np.sqrt(level[group[0]].omega),
+                                                          np.sqrt((0.5 * (sc[1:] + sc[:-1])) ** 2))
                 # the solver must see the same highest wave number as on the first level (Frank sizes its
                 # lid by it): the kept set-up has it, otherwise the top frequency is solved again
                 top = [] if reuse else [sc[-1]]
                 extra = level_solver([contours[i] for i in group], np.append(mid, top) ** 2)
                 solves += len(group) * (mid.size + len(top))
-                for i, m in zip(group, extra, strict=True):
-                    level[i] = _refined(level[i], _first_n(m, mid.size))
-                    nodes[i] = _interleave(sc, mid)
+                extra = [_first_n(m, mid.size) for m in extra]
+                ests = _new_node_errors([level[i] for i in group], extra, at_mid[sc.tobytes()][cut])
+                for i, m, est in zip(group, extra, ests, strict=True):
+                    old_errs = np.where(node_errs[i] > tol, 0.0, node_errs[i])  # those nodes: resolved
+                    # the spline's deviation at the new nodes was estimated (before they were solved) by
+                    # their parents' estimates; more than twice that (deviations falling by less than 4
+                    # per halving, against 8-16 for a smooth curve): not smooth, the full grid (below)
+                    rough[i] = bool(np.any(CUBIC_RATIO * est > 2.0 * new[i][1]))
+                    level[i], order = _merged(level[i], m)
+                    nodes[i] = np.concatenate((sc, mid))[order]
+                    node_errs[i] = np.concatenate((old_errs, est))[order]
+                    errs[i] = np.inf if rough[i] else float(np.max(node_errs[i]))
                     refined[i] = True
-                for i, e in zip(group, _section_errors([level[i] for i in group]), strict=True):
-                    errs[i] = e
         # each section on its own: splined, or solved on the full grid if its estimate still exceeds tol,
         # so the result for a section does not depend on which others are solved in the same call
         bad = [i for i, e in enumerate(errs) if e > tol]
@@ -258,18 +330,6 @@ def spline_section_solver(solver: Callable, n_solve: int = N_SECTION_SOLVES, tol
               refined=int(np.sum(refined & (np.array(errs) <= tol))), solves=solves)
         return out
     return solve
-
-
-def _halved(sc: np.ndarray) -> np.ndarray:
-    """Nodes ``sc`` with their midpoints: 2 n - 1 nodes."""
-    return _interleave(sc, 0.5 * (sc[1:] + sc[:-1]))
-
-
-def _start_fine(contour, omega_top: float, g: float) -> bool:
-    """Whether a section starts on the halved first-level grid: its grid reaches above
-    :data:`NU_START_FINE` in nu = omega^2 max(B/2, T) / g (module docstring)."""
-    size = max(float(getattr(contour, "half_breadth", 0.0)), float(getattr(contour, "draught", 0.0)))
-    return omega_top**2 * size / g > NU_START_FINE
 
 
 def _first_n(h, n: int):
