@@ -255,15 +255,19 @@ def test_refinement_with_kept_setups_is_bit_identical_to_solving_afresh():
             assert np.array_equal(getattr(a, name), getattr(b, name)), name
 
 
-def test_local_refinement_adds_nodes_only_near_a_bump_and_holds_the_tolerance():
+@pytest.mark.parametrize("position", [0.45, 0.5, 0.591])
+def test_local_refinement_adds_nodes_only_near_a_bump_and_holds_the_tolerance(position):
     """A smooth but narrow bump in one section's heave damping (+50 %, a Gaussian in sqrt(omega) of width
     1.2 node spacings of the first level): the estimate of the 21-node spline exceeds the tolerance
     there, so that section is refined; the new nodes must lie next to the bump only (fewer than the 20
     midpoints of a whole halving), and the splined curves must be within the tolerance of the closed
-    form evaluated on the grid (the reference). The other sections, smooth, stay on the 21 nodes."""
+    form evaluated on the grid (the reference). The other sections, smooth, stay on the 21 nodes.
+    At 0.5 and 0.591 of the range (a bump on a node, and between) the neighbours of the refined nodes
+    estimate just under the tolerance while their actual error is above it: refining only next to
+    nodes above the tolerance left 6.8e-3 and 1.05e-2 there (REFINE_FRACTION = 1)."""
     grid = np.linspace(np.sqrt(0.1), np.sqrt(2.0), 80) ** 2  # (no section starts on 41 nodes)
     s0, s1 = np.sqrt(grid[0]), np.sqrt(grid[-1])
-    centre, width = s0 + 0.45 * (s1 - s0), 0.06 * (s1 - s0)  # first-level spacing 0.05 (s1 - s0)
+    centre, width = s0 + position * (s1 - s0), 0.06 * (s1 - s0)  # first-level spacing 0.05 (s1 - s0)
 
     def bumped(contours, omega, rho, g):
         out = analytic_solver(contours, omega, rho, g)
@@ -278,16 +282,38 @@ def test_local_refinement_adds_nodes_only_near_a_bump_and_holds_the_tolerance():
     record: dict = {}
     out = spline_section_solver(bumped, record=record)(contours, grid, RHO, G)
     direct = bumped(contours, grid, RHO, G)
-    assert record["fallback_sections"] == 0 and record["refined_sections"] == 1
-    nodes = np.sqrt(out[2].info["spline_from_omega"])
-    first = np.linspace(s0, s1, N_SECTION_SOLVES)
-    added = np.setdiff1d(np.round(nodes, 12), np.round(first, 12))
-    assert 0 < added.size < N_SECTION_SOLVES - 1
-    assert np.all(np.abs(added - centre) < 4.0 * width), (added - centre) / width
     assert all(h.info["spline_from_omega"].size == N_SECTION_SOLVES for i, h in enumerate(out) if i != 2)
+    if position == 0.45:  # (at 0.591 the refined section's deviations fall too slowly: the full grid)
+        assert record["fallback_sections"] == 0 and record["refined_sections"] == 1
+        nodes = np.sqrt(out[2].info["spline_from_omega"])
+        first = np.linspace(s0, s1, N_SECTION_SOLVES)
+        added = np.setdiff1d(np.round(nodes, 12), np.round(first, 12))
+        assert 0 < added.size < N_SECTION_SOLVES - 1
+        assert np.all(np.abs(added - centre) < 4.0 * width), (added - centre) / width
     for s, d in zip(out, direct, strict=True):
         for key in ("added_mass", "damping"):
             for k, j in ((0, 0), (1, 1), (2, 2), (0, 2)):
                 ref = getattr(d, key)[:, k, j]
                 err = np.max(np.abs(getattr(s, key)[:, k, j] - ref)) / np.max(np.abs(ref))
                 assert err <= SPLINE_TOLERANCE, (key, k, j, err)
+
+
+def test_a_section_solution_with_a_nan_goes_to_the_full_grid():
+    """A NaN in one section's damping makes its error estimate NaN, which is not within the tolerance:
+    that section is solved on the full grid (where the NaN stays for the caller's checks), the others
+    are splined as usual (a NaN estimate used to desynchronise the two result lists: StopIteration)."""
+    grid = np.linspace(np.sqrt(0.1), np.sqrt(2.0), 80) ** 2
+    contours = _contours()
+
+    def with_nan(cs, omega, rho, g):
+        out = analytic_solver(cs, omega, rho, g)
+        for c, h in zip(cs, out, strict=True):
+            if c is contours[1]:
+                h.damping[omega.size // 2, 1, 1] = np.nan
+        return out
+
+    record: dict = {}
+    out = spline_section_solver(with_nan, record=record)(contours, grid, RHO, G)
+    assert record["fallback_sections"] == 1
+    assert out[1].omega.size == grid.size and "spline_from_omega" not in out[1].info
+    assert all("spline_from_omega" in h.info for i, h in enumerate(out) if i != 1)

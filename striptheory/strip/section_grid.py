@@ -103,13 +103,6 @@ def _same_nodes(sections: list) -> list[list[int]]:
     return list(groups.values())
 
 
-def _interleave(coarse: np.ndarray, mid: np.ndarray) -> np.ndarray:
-    """Arrays on n nodes and on their n - 1 midpoints merged into one on 2 n - 1 nodes (axis 0)."""
-    out = np.empty((coarse.shape[0] + mid.shape[0],) + coarse.shape[1:], dtype=np.result_type(coarse, mid))
-    out[0::2], out[1::2] = coarse, mid
-    return out
-
-
 def _curve_deviation(values_at, sub, peak_values) -> np.ndarray:
     """Per node (axis 0 of ``values_at``, (m, ..., 2, 3, 3): added mass and damping, any batch axes
     between): the largest deviation of ``sub`` (the spline's values there) from ``values_at`` over the
@@ -163,11 +156,22 @@ def _new_node_errors(hs: list, ms: list, mat: np.ndarray) -> list[np.ndarray]:
     return out
 
 
+#: once a section's estimate exceeds the tolerance, the intervals next to every node whose estimate
+#: exceeds this fraction of it are halved: next to a feature about one node spacing wide a node's
+#: estimate can fall short of the spline's actual error there. Measured (a Gaussian bump of 0.05-2
+#: times a damping curve, width 0.02-0.2 of the range, at 23 positions: 552 cases): halving only next
+#: to nodes above the tolerance (1.0) missed it in 20 cases that the whole halving of the previous
+#: version held (up to 3.7e-2); 0.25 in 3 (up to 9.2e-3), with fewer misses in all than the whole
+#: halving (72 against 74, narrow bumps that defeat the estimate itself), at 917 instead of 887
+#: solves on the PDStrip-sized case and 1287 instead of 1135 on the Wigley III sweep
+REFINE_FRACTION = 0.25
+
+
 def _bisected(sc: np.ndarray, errs: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Midpoints of the intervals of the nodes ``sc`` next to a node whose estimate ``errs`` exceeds
-    ``tol`` (ascending), for each the larger estimate of its two end nodes (its parents), and the mask
-    of those intervals."""
-    e = np.where(errs > tol, errs, 0.0)
+    ``REFINE_FRACTION tol`` (ascending), for each the larger estimate of its two end nodes (its
+    parents), and the mask of those intervals."""
+    e = np.where(errs > REFINE_FRACTION * tol, errs, 0.0)
     parent = np.maximum(e[1:], e[:-1])  # interval (p - 1, p) or (p, p + 1) of a node p above tol
     cut = parent > 0.0
     return 0.5 * (sc[1:] + sc[:-1])[cut], parent[cut], cut
@@ -306,7 +310,7 @@ def spline_section_solver(solver: Callable, n_solve: int = N_SECTION_SOLVES, tol
                 extra = [_first_n(m, mid.size) for m in extra]
                 ests = _new_node_errors([level[i] for i in group], extra, at_mid[sc.tobytes()][cut])
                 for i, m, est in zip(group, extra, ests, strict=True):
-                    old_errs = np.where(node_errs[i] > tol, 0.0, node_errs[i])  # those nodes: resolved
+                    old_errs = np.where(node_errs[i] > REFINE_FRACTION * tol, 0.0, node_errs[i])  # resolved
                     # the spline's deviation at the new nodes was estimated (before they were solved) by
                     # their parents' estimates; more than twice that (deviations falling by less than 4
                     # per halving, against 8-16 for a smooth curve): not smooth, the full grid (below)
@@ -318,12 +322,13 @@ def spline_section_solver(solver: Callable, n_solve: int = N_SECTION_SOLVES, tol
                     refined[i] = True
         # each section on its own: splined, or solved on the full grid if its estimate still exceeds tol,
         # so the result for a section does not depend on which others are solved in the same call
-        bad = [i for i, e in enumerate(errs) if e > tol]
+        # (an estimate that is not finite, from a section solution with a NaN, is not within tol)
+        bad = [i for i, e in enumerate(errs) if not e <= tol]
         fine = iter(solver([contours[i] for i in bad], omega, rho, g) if bad else [])
         solves += len(bad) * omega.size
         keep = [i for i, e in enumerate(errs) if e <= tol]
         splined = iter(_splined_all([level[i] for i in keep], omega))
-        out = [next(fine) if e > tol else next(splined) for e in errs]
+        out = [next(splined) if e <= tol else next(fine) for e in errs]
         splined = [e for e in errs if e <= tol]
         _note(record, first**2 if splined else omega,
               max(splined) if splined else max(first_errs, default=0.0), len(bad),
