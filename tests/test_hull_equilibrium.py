@@ -109,3 +109,17 @@ def test_equilibrium_of_more_mass_than_the_hull_carries_names_it():
     hull = load_hull("barge:L=10,B=2,T=1,D=2")
     with pytest.raises(ConvergenceError, match="mass 1e\\+06 kg"):
         hull.equilibrium(1e6, 5.0)
+
+
+@pytest.mark.parametrize("spec, factor", [("barge:L=10,B=2,T=1,D=2", 42_000 / 41_000), ("s175", 1.01)])
+def test_a_mass_just_above_what_the_hull_carries_is_no_floating_position(spec, factor):
+    """Just above the displacement at the depth (the barge carries 1025 x 10 x 2 x 2 = 41 000 kg) the
+    iteration creeps towards the deck with damped steps: the error names the hull's edge, not a
+    'converged' iteration with a residual left."""
+    hull = load_hull(spec)
+    capacity = hull.hydrostatics(hull.depth * (1 - 1e-9), 0.0).displacement
+    with pytest.raises(ConvergenceError) as info:
+        hull.equilibrium(capacity * factor, hull.hydrostatics(hull.design_draught, 0.0).lcb)
+    message = str(info.value)
+    assert "no floating position" in message and "converged;" not in message, message
+    assert "\n" not in message

@@ -17,8 +17,8 @@ def solve_equilibrium(hull, mass: float, lcg: float, rho: float | None = None, v
     the matching moments about the AP; exact but for the small change of KB in the ``vcg`` condition)
     and a step control (:func:`_newton`: the step halved until the residual decreases, and a trial
     position off the hull counts as no decrease), from the draught the waterplane gives for the mass on
-    even keel. The same floating position as :func:`scipy.optimize.root` ("hybr") to ~1e-10 of the
-    draught (tests/test_hull_equilibrium.py), without importing ``scipy.optimize`` (~0.2 s of a small
+    even keel. The same floating position as :func:`scipy.optimize.root` ("hybr"): tested to 1e-9 m,
+    measured within 4e-14 m (tests/test_hull_equilibrium.py), without importing ``scipy.optimize`` (~0.2 s of a small
     ``rao`` process, docs/startup.md).
 
     Raises :class:`InputError` for a non-positive mass or non-finite LCG/VCG, and
@@ -93,14 +93,16 @@ class _OffHull(ConvergenceError):
 def _newton(residual, x0: np.ndarray, tol: float, max_iter: int = 60, min_factor: float = 2.0**-30):
     """Newton's method for ``residual(x) -> (f, J)`` from ``x0`` with a step control: each Newton step
     ``-J^-1 f`` is halved (down to ``min_factor``) until ``max |f|`` decreases, a trial point where
-    ``residual`` raises :class:`_OffHull` counting as no decrease. Stops after a step no larger than
-    ``tol (|x| + tol)`` (max norms), or when the residual no longer decreases from a value at round-off
-    (1e-14), or when the step control fails or ``max_iter`` steps are done (the caller checks the residual).
-    Returns ``(x, f, message)``; raises :class:`_OffHull` if ``x0`` is off the hull, or if the step
-    control failed with every trial off the hull."""
+    ``residual`` raises :class:`_OffHull` counting as no decrease. Stops after a full (undamped) step no
+    larger than ``tol (|x| + tol)`` (max norms), or when the residual no longer decreases from a value at
+    round-off (1e-14), or when the step control fails or ``max_iter`` steps are done (the caller checks
+    the residual). Returns ``(x, f, message)``; raises :class:`_OffHull` if ``x0`` is off the hull, if
+    the step control failed with every trial off the hull, or if ``max_iter`` steps end above a residual
+    of 1e-7 after some trial left the hull (the iteration crept towards the hull's edge)."""
     x = np.asarray(x0, dtype=float)
     f, jac = residual(x)
     norm = float(np.max(np.abs(f)))
+    last_off_hull = None  # the latest trial that left the hull: the reason when the iteration stalls
     for _ in range(max_iter):
         if not np.isfinite(norm):
             return x, f, "the residual is not finite"
@@ -116,7 +118,7 @@ def _newton(residual, x0: np.ndarray, tol: float, max_iter: int = 60, min_factor
             try:
                 f_t, jac_t = residual(trial)
             except _OffHull as exc:
-                off_hull = exc
+                off_hull = last_off_hull = exc
             else:
                 off_hull = None
                 norm_t = float(np.max(np.abs(f_t)))
@@ -128,8 +130,12 @@ def _newton(residual, x0: np.ndarray, tol: float, max_iter: int = 60, min_factor
             if off_hull is not None and norm > 1e-14:
                 raise off_hull
             return x, f, "the step control found no decrease of the residual"
-        small = factor * float(np.max(np.abs(step))) <= tol * (float(np.max(np.abs(x))) + tol)
+        # converged when the full Newton step is small: a damped step is small also when the
+        # iteration only creeps towards the edge of the hull (a mass just above what it carries)
+        small = factor == 1.0 and float(np.max(np.abs(step))) <= tol * (float(np.max(np.abs(x))) + tol)
         x, f, jac, norm = trial, f_t, jac_t, norm_t
         if small:
             return x, f, "converged"
+    if last_off_hull is not None and norm > 1e-7:
+        raise last_off_hull
     return x, f, f"no convergence in {max_iter} Newton steps"
