@@ -18,8 +18,8 @@ def solve_equilibrium(hull, mass: float, lcg: float, rho: float | None = None, v
     and a step control (:func:`_newton`: the step halved until the residual decreases, and a trial
     position off the hull counts as no decrease), from the draught the waterplane gives for the mass on
     even keel. The same floating position as :func:`scipy.optimize.root` ("hybr"): tested to 1e-9 m,
-    measured within 4e-14 m (tests/test_hull_equilibrium.py), without importing ``scipy.optimize`` (~0.2 s of a small
-    ``rao`` process, docs/startup.md).
+    measured within 4e-14 m (tests/test_hull_equilibrium.py), without importing ``scipy.optimize``
+    (~0.2 s of a small ``rao`` process, docs/startup.md).
 
     Raises :class:`InputError` for a non-positive mass or non-finite LCG/VCG, and
     :class:`ConvergenceError` if no floating position is found (for example a mass larger than the

@@ -258,6 +258,9 @@ def e1_vec(z):
 #: of a strip-theory grid (K ~ 1e-3 1/m: most (field point, vertex) pairs of a section at |K w| < 2^-8)
 #: stays on the table: the series below it took ~4 times a table value there.
 FAST_LEVEL_MIN = -12
+# (numba freezes these module constants into the cached code of the kernels that use them, in other
+# files too: frank_fast, multipole, lewis, frank_depth, and it notices only a change of the caller's
+# own file. After changing one here, delete the caches: find striptheory -name '*.nb[ic]' -delete.)
 FAST_LEVEL_MAX = 7
 #: Grid intervals per 2^k on each axis of a level (node spacing 2^k / FAST_CELLS), a power of two.
 FAST_CELL_BITS = 4
