@@ -12,18 +12,20 @@ potentials with the same spline, so that the Haskind diffraction stays consisten
 Each section is refined on its own and locally (nested, the solved nodes kept). The estimate is kept
 per node: after the first level, at each node that the spline through every 2nd node skips (below). Where
 it exceeds ``tol`` times the peak of any added-mass or damping curve (diagonal sway, heave, roll and
-sway-roll), the two intervals next to that node are halved: their midpoints are solved, and their
+sway-roll), the two intervals next to that node, and next to every other node of the section above
+:data:`REFINE_FRACTION` ``tol``, are halved: their midpoints are solved, and their
 estimates are the deviations there of the spline through the nodes before, divided by
 :data:`CUBIC_RATIO` (the halved spacing around them); and so on while the nodes stay fewer than the
-grid points. On the PDStrip-sized Series 60 case 7 of 41 sections are refined, by 2-4 midpoints each
-where a whole halving solved 20 (1001 -> 887 section-frequency solves; the measured errors unchanged,
+grid points. On the PDStrip-sized Series 60 case 7 of 41 sections are refined, by a few midpoints each
+where a whole halving solved 20 (1001 -> 917 section-frequency solves; the measured errors unchanged,
 2.3e-3). Deviations at the new nodes of more than twice their parents' estimates (falling by less
 than 4 per halving, against 8-16 for a smooth curve: a kink or an unresolved feature) send the
 section to the full grid, as does an estimate still above ``tol``.
 Every section starts on the ``n_solve`` nodes: until the refinement was local, a section whose grid
 reached above nu = omega^2 max(B/2, T) / g = 12 started on the halved grid (41 nodes), because such
 sections needed all 20 midpoints anyway; refined locally they need fewer (Wigley III sweep: 1599 ->
-1135 section-frequency solves, the measured errors 9.1e-4 -> 9.8e-4 of the peaks). The choices depend
+1287 section-frequency solves; 1135, with errors 9.1e-4 -> 9.8e-4 of the peaks, before the refinement
+reached the nodes above REFINE_FRACTION tol). The choices depend
 on the section and the grid only, so a section's coefficients do not depend on which sections are
 solved together (with or without the progress bar).
 
@@ -70,29 +72,18 @@ CUBIC_RATIO = 8.0
 _CURVES = ((0, 0), (1, 1), (2, 2), (0, 2))
 
 
-def _skip_error(s: np.ndarray, values: np.ndarray, step: int) -> np.ndarray:
-    """Per curve of :data:`_CURVES`: the largest deviation, at the nodes it skips, of the spline through
-    every ``step``-th node, as a fraction of the curve's peak (0 for a zero curve). ``values``
-    (n, ..., 3, 3): any batch axes between (one spline for all), result (..., len(_CURVES))."""
-    keep = np.arange(0, s.size, step)
-    skip = np.setdiff1d(np.arange(s.size), keep)
-    sub = np.tensordot(_spline_matrix(s[keep], s[skip]), values[keep], axes=1)
-    out = np.zeros(values.shape[1:-2] + (len(_CURVES),))
-    for c, (k, j) in enumerate(_CURVES):
-        peak = np.max(np.abs(values[:, ..., k, j]), axis=0)
-        dev = np.max(np.abs(sub[:, ..., k, j] - values[skip][:, ..., k, j]), axis=0)
-        out[..., c] = np.where(peak > 0, dev / np.where(peak > 0, peak, 1.0), 0.0)
-    return out
-
-
 def estimated_spline_error(s: np.ndarray, values: np.ndarray) -> float:
     """Estimated error of the cubic spline through ``(s, values[:, k, j])`` as a fraction of each curve's
     peak (largest over the curves of :data:`_CURVES`): the error of the spline through every 2nd node
-    at the nodes it skips, divided by :data:`CUBIC_RATIO` (module docstring). ``s.size`` odd (both ends
-    kept). Assumes smooth curves: at a kink the error falls only like the spacing, and the estimate is
-    then too small by up to 4 times.
+    at the nodes it skips, divided by :data:`CUBIC_RATIO` (module docstring), the largest of the
+    first level's per-node estimates of the solver (:func:`_node_errors_all`). ``s.size`` odd (both
+    ends kept). Assumes smooth curves: at a kink the error falls only like the spacing, and the
+    estimate is then too small by up to 4 times.
     """
-    return float(np.max(_skip_error(s, values, 2))) / CUBIC_RATIO
+    keep, skip = np.arange(0, s.size, 2), np.arange(1, s.size, 2)
+    v = np.asarray(values)[:, None]  # (n, 1, 3, 3): one curve set
+    sub = np.tensordot(_spline_matrix(s[keep], s[skip]), v[keep], axes=1)
+    return float(np.max(_curve_deviation(v[skip], sub, v), initial=0.0)) / CUBIC_RATIO
 
 
 def _same_nodes(sections: list) -> list[list[int]]:
@@ -172,7 +163,7 @@ def _bisected(sc: np.ndarray, errs: np.ndarray, tol: float) -> tuple[np.ndarray,
     ``REFINE_FRACTION tol`` (ascending), for each the larger estimate of its two end nodes (its
     parents), and the mask of those intervals."""
     e = np.where(errs > REFINE_FRACTION * tol, errs, 0.0)
-    parent = np.maximum(e[1:], e[:-1])  # interval (p - 1, p) or (p, p + 1) of a node p above tol
+    parent = np.maximum(e[1:], e[:-1])  # interval (p - 1, p) or (p, p + 1) of a node p so marked
     cut = parent > 0.0
     return 0.5 * (sc[1:] + sc[:-1])[cut], parent[cut], cut
 
@@ -238,10 +229,10 @@ def spline_section_solver(solver: Callable, n_solve: int = N_SECTION_SOLVES, tol
                           record: dict | None = None) -> Callable:
     """A section solver ``f(contours, omega, rho, g)`` that calls ``solver`` on ``n_solve`` frequencies
     uniform in sqrt(omega) between ``omega[0]`` and ``omega[-1]`` (``omega`` ascending), refines each
-    section whose estimated error exceeds ``tol`` by halving its spacing next to the nodes above ``tol``
-    while it has fewer nodes than ``omega``, solves the sections still above ``tol`` (or not smooth) on
-    ``omega`` itself, and splines the others to
-    ``omega`` (module docstring). Falls back to ``solver`` on ``omega`` when ``omega`` has no more than
+    section whose estimated error exceeds ``tol`` by halving its spacing next to the nodes above
+    :data:`REFINE_FRACTION` ``tol`` while it has fewer nodes than ``omega``, solves the sections still
+    above ``tol`` (or not smooth) on ``omega`` itself, and splines the others to ``omega`` (module
+    docstring). Falls back to ``solver`` on ``omega`` when ``omega`` has no more than
     ``n_solve`` points. ``record`` (a dict) receives ``"solved_omega"`` (the first-level grid if any
     section was splined, else ``omega``), ``"spline_error"`` (the largest estimate of a splined section,
     or of the coarsest level if none was), ``"fallback_sections"`` (solved on the full grid),
@@ -283,8 +274,8 @@ def spline_section_solver(solver: Callable, n_solve: int = N_SECTION_SOLVES, tol
         refined = np.zeros(len(level), dtype=bool)
         rough = np.zeros(len(level), dtype=bool)
         while True:
-            # the intervals next to each node whose estimate exceeds tol are halved (local refinement),
-            # unless that would reach the grid size (then the full grid, below)
+            # in a section above tol, the intervals next to each node above REFINE_FRACTION tol are halved
+            # (local refinement), unless that would reach the grid size (then the full grid, below)
             new = [_bisected(nodes[i], node_errs[i], tol) if errs[i] > tol and not rough[i] else None
                    for i in range(len(contours))]
             bad = [i for i, m in enumerate(new) if m is not None and nodes[i].size + m[0].size < omega.size]
