@@ -52,20 +52,21 @@ def run(outdir: Path) -> CaseResult:
          "max |ref| over lambda/L 0.5-3; rotations divided by k. RAOs of Capytaine computed here from its "
          "A, B, F with the stated mass matrix and its hydrostatic stiffness.")
     data = compare_six_dof(res, md, outdir, hull, ref, HULL)
-    data.pop("_rao_ours"), data.pop("_rao_ref")
+    rao_strip, rao_ref = data.pop("_rao_ours"), data.pop("_rao_ref")
     data["surge_damping"] = compare_surge_damping(res, md, hull, ref)
     data["surge_added_mass"] = compare_surge_added_mass(res, md, hull, ref)
-    data["unified_theory"] = compare_unified_theory(res, md, hull, ref)
+    data["unified_theory"] = compare_unified_theory(res, md, hull, ref, rao_strip, rao_ref)
     return finish(res, md, outdir, data)
 
 
-def compare_unified_theory(res: CaseResult, md: Markdown, hull, ref) -> dict:
+def compare_unified_theory(res: CaseResult, md: Markdown, hull, ref, rao_strip, rao_ref) -> dict:
     """Heave and pitch RAOs of ``theory="unified"`` (Newman's zero-speed unified theory,
-    docs/unified_theory.md) against Capytaine, beside strip theory's, max_rel_peak over lambda/L 0.5-3."""
-    b44 = added_roll_damping(ref)
-    rao_ref = ref.rao(b44_extra=b44)
-    raos = {name: cpt.ours_arrays(cpt.our_dataset(hull, ref, b44_extra=b44, theory=name))[3]
-            for name in ("strip", "unified")}
+    docs/unified_theory.md) against Capytaine, beside strip theory's, max_rel_peak over lambda/L 0.5-3;
+    ``rao_strip``, ``rao_ref``: those of :func:`compare_six_dof` (the same loading and added roll
+    damping)."""
+    rao_unified = cpt.ours_arrays(cpt.our_dataset(hull, ref, b44_extra=added_roll_damping(ref),
+                                                  theory="unified"))[3]
+    raos = {"strip": rao_strip, "unified": rao_unified}
     lam = ref.lambda_over_L
     band = (lam >= LAMBDA_RANGE[0] - 1e-9) & (lam <= LAMBDA_RANGE[1] + 1e-9)
     k = ref.omega**2 / ref.info["g"]
