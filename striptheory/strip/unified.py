@@ -204,12 +204,18 @@ def interaction_matrix(x, K: float, geometry: _Geometry | None = None, table=Non
     return W
 
 
-def source_strengths(model: StripModel, omega: np.ndarray) -> np.ndarray:
+def heave_potential(model: StripModel, omega: np.ndarray) -> np.ndarray:
+    """(n_w, n_s, n_p) the sections' heave radiation potential per unit velocity at ``omega``,
+    interpolated on the model's grid as the strip coefficients are."""
+    return model.interpolate(model.potential[:, :, 1, :], np.asarray(omega, dtype=float))
+
+
+def source_strengths(model: StripModel, omega: np.ndarray, phi: np.ndarray | None = None) -> np.ndarray:
     """(n_w, n_s) complex far-field source strength ``sigma`` of each section's heave radiation
-    potential per unit velocity at the frequencies ``omega`` (interpolated on the model's grid as the
-    strip coefficients are): ``sum_p (psi n_z - phi dpsi/dn) dl`` with ``psi = exp(Kz) cos(Ky)``."""
+    potential per unit velocity at the frequencies ``omega`` (``phi``: :func:`heave_potential` there,
+    if already at hand): ``sum_p (psi n_z - phi dpsi/dn) dl`` with ``psi = exp(Kz) cos(Ky)``."""
     omega = np.asarray(omega, dtype=float)
-    phi = model.interpolate(model.potential[:, :, 1, :], omega)                 # (n_w, n_s, n_p)
+    phi = heave_potential(model, omega) if phi is None else phi
     K = (omega**2 / model.g)[:, None, None]
     y, z, dl = model.panel_y[None], model.panel_z[None], model.panel_length[None]
     ny, nz = model.panel_normal[None, :, :, 0], model.panel_normal[None, :, :, 1]
@@ -226,6 +232,7 @@ class UnifiedSections:
 
     Attributes
     ----------
+    potential : (n_w, n_s, n_p) the sections' heave potential there (:func:`heave_potential`).
     sigma : (n_w, n_s) source strength of the heave radiation potential per unit velocity [m].
     response : (n_w, n_s, n_s) ``(1 - W tau)^-1 W``: C at the stations for sources sigma_j.
     c_heave, c_pitch : (n_w, n_s) C per unit heave velocity and per unit pitch velocity about x_ref.
@@ -233,6 +240,7 @@ class UnifiedSections:
 
     omega: np.ndarray
     x_ref: float
+    potential: np.ndarray
     sigma: np.ndarray
     tau: np.ndarray
     response: np.ndarray
@@ -246,7 +254,8 @@ def unified_sections(model: StripModel, omega, x_ref: float) -> UnifiedSections:
     if np.any(omega <= 0):
         raise InputError("unified theory: frequencies must be positive")
     x = model.x
-    sigma = source_strengths(model, omega)
+    phi = heave_potential(model, omega)
+    sigma = source_strengths(model, omega, phi)
     live = np.abs(sigma) > 0
     safe = np.where(live, sigma, 1.0)
     tau = np.where(live, 0.5j * (safe / np.conj(safe) - 1.0), 0.0)
@@ -259,8 +268,8 @@ def unified_sections(model: StripModel, omega, x_ref: float) -> UnifiedSections:
         response[i] = np.linalg.solve(np.eye(n_s) - W * tau[i][None, :], W)
     c_heave = np.einsum("nij,nj->ni", response, sigma)
     c_pitch = np.einsum("nij,nj->ni", response, -(x - x_ref)[None] * sigma)
-    return UnifiedSections(omega=omega, x_ref=float(x_ref), sigma=sigma, tau=tau, response=response,
-                           c_heave=c_heave, c_pitch=c_pitch)
+    return UnifiedSections(omega=omega, x_ref=float(x_ref), potential=phi, sigma=sigma, tau=tau,
+                           response=response, c_heave=c_heave, c_pitch=c_pitch)
 
 
 def radiation_correction(model: StripModel, us: UnifiedSections) -> np.ndarray:
@@ -283,7 +292,7 @@ def diffraction_sources(model: StripModel, us: UnifiedSections, dphi: np.ndarray
     (``-sum psi_heave dphi0/dn dl``) for the incident normal velocities ``dphi`` (n_w, n_s, n_p),
     :func:`striptheory.strip.excitation.incident_normal_velocity` unfolded; the potentials and the
     interaction at ``us.omega`` (the frequencies the strip potentials are taken at)."""
-    phi = model.interpolate(model.potential[:, :, 1, :], us.omega)
+    phi = us.potential
     direct = np.sum(phi * dphi, axis=-1)
     mirror = np.sum(np.conj(phi) * dphi, axis=-1)
     live = np.abs(us.sigma) > 0
