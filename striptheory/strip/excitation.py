@@ -287,22 +287,21 @@ def diffraction_from_haskind(model: StripModel, omega_e: np.ndarray, g_s: np.nda
     u_c = U[:, None] if U.ndim else U
     if not (speed_terms == "gb" and np.any(U != 0.0)):  # STF: the station sums are all it needs
         return _force_from_station_sums(model, omega_e, g_s, U, x_ref)
+    # (GB speed terms at some speed > 0 from here on)
     f_d = _global(model, 1j * omega_e[:, None, None] * g_s, x_ref)
-    if np.any(U != 0.0):  # (a zero speed adds exact zeros)
-        f_d = f_d + u_c * (np.einsum("s,nsm->nm", model.weights, g_s) @ e)  # (sum_s w_s g_s) E
-        if model.transom:
-            d_a = d0 + (model.x[0] - x_ref) * d1
-            f_d = f_d - u_c * np.einsum("nm,mj->nj", g_s[:, 0], d_a)
-        if speed_terms == "gb":
-            r = fraction if fraction is not None else damping_fraction(model)
-            i1 = np.minimum(i + 1, model.omega.size - 1)
-            r_e = r[i] * (1.0 - t)[:, None, None, None] + r[i1] * t[:, None, None, None]
-            r_e = np.where((omega_e < 0)[:, None, None, None], np.conj(r_e), r_e)
-            rg = np.einsum("nsjm,nsm->nsj", r_e, g_s)
-            corr = np.einsum("s,nsm->nm", model.weights, rg) @ e
-            if model.transom:
-                corr = corr - np.einsum("nm,mj->nj", rg[:, 0], d0 + (model.x[0] - x_ref) * d1)
-            f_d = f_d - u_c * corr
+    f_d = f_d + u_c * (np.einsum("s,nsm->nm", model.weights, g_s) @ e)  # (sum_s w_s g_s) E
+    if model.transom:
+        d_a = d0 + (model.x[0] - x_ref) * d1
+        f_d = f_d - u_c * np.einsum("nm,mj->nj", g_s[:, 0], d_a)
+    r = fraction if fraction is not None else damping_fraction(model)
+    i1 = np.minimum(i + 1, model.omega.size - 1)
+    r_e = r[i] * (1.0 - t)[:, None, None, None] + r[i1] * t[:, None, None, None]
+    r_e = np.where((omega_e < 0)[:, None, None, None], np.conj(r_e), r_e)
+    rg = np.einsum("nsjm,nsm->nsj", r_e, g_s)
+    corr = np.einsum("s,nsm->nm", model.weights, rg) @ e
+    if model.transom:
+        corr = corr - np.einsum("nm,mj->nj", rg[:, 0], d0 + (model.x[0] - x_ref) * d1)
+    f_d = f_d - u_c * corr
     return -model.rho * f_d
 
 

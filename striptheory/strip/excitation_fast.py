@@ -15,6 +15,7 @@ import math
 import numpy as np
 from numba import njit
 
+from striptheory.strip.excitation import _global
 from striptheory.strip.model import StripModel
 
 
@@ -438,18 +439,11 @@ def froude_krylov_from_sums(model: StripModel, omega, beta: float, sums: np.ndar
     omega = np.asarray(omega, dtype=float)
     k = omega**2 / model.g
     rg = model.rho * model.g
-    w = model.weights
-    wx = w * (model.x - x_ref)
     c = -rg * phase
-    fy = c * (2j * sums[:, 0])
-    fz = c * (2.0 * sums[:, 1])
-    fr = c * (2j * sums[:, 2])
-    dpdx = (rg * 1j * math.cos(beta)) * k[:, None] * phase * w[None, :]
-    fk = np.empty((omega.size, 6), dtype=complex)
+    sectional = np.stack([c * (2j * sums[:, 0]), c * (2.0 * sums[:, 1]), c * (2j * sums[:, 2])], axis=-1)
+    fk = _global(model, sectional, x_ref)
+    dpdx = (rg * 1j * math.cos(beta)) * k[:, None] * phase * model.weights[None, :]
     fk[:, 0] = -np.sum(dpdx * (2.0 * sums[:, 3]), axis=1)
-    fk[:, 1] = fy @ w
-    fk[:, 2] = fz @ w
-    fk[:, 3] = fr @ w
-    fk[:, 4] = -(fz @ wx) - np.sum(dpdx * (2.0 * sums[:, 4]), axis=1)
-    fk[:, 5] = fy @ wx + np.sum(dpdx * (2j * sums[:, 5]), axis=1)
+    fk[:, 4] -= np.sum(dpdx * (2.0 * sums[:, 4]), axis=1)
+    fk[:, 5] += np.sum(dpdx * (2j * sums[:, 5]), axis=1)
     return fk

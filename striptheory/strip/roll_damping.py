@@ -444,7 +444,6 @@ def ikeda_roll_damping(
         raise InputError("roll_amplitude must be finite and > 0 rad")
     if np.any(phi > 1.0):
         raise InputError("roll_amplitude looks like degrees (> 1 rad); give radians")
-    w_in, phi_in = w, phi
     w, phi = np.broadcast_arrays(w, phi)
     og = -zg
 
@@ -457,9 +456,7 @@ def ikeda_roll_damping(
         raise InputError("hull_part was prepared for other sections (station positions differ)")
     secs, wet, x = hull_part.sections, hull_part.wet, hull_part.x
     area, r_f = hull_part.area, hull_part.r_f
-    friction = _friction(area, r_f, w_in, phi_in, u, lpp, rho, nu)
-    if friction.shape != w.shape:
-        friction = np.broadcast_to(friction, w.shape).copy()
+    friction = _friction(area, r_f, w, phi, u, lpp, rho, nu)
 
     # eddy: sectional C_R d^4 integrated along x
     eddy0 = 4.0 / (3.0 * np.pi) * rho * w * phi * hull_part.eddy_integral

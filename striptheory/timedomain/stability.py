@@ -14,7 +14,6 @@
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg
 
 from striptheory.conventions import DOF_NAMES
 from striptheory.errors import InputError
@@ -205,6 +204,8 @@ def convolution_unstable_count(inertia, added_mass_inf, stiffness, damping, kern
             vb = np.linalg.solve(v, b_r)
             cv = c_r @ v
         else:
+            import scipy.linalg  # (only for a defective A_r: not at import)
+
             tri, q = scipy.linalg.schur(a_r.astype(complex), output="complex")
             qb = q.conj().T @ b_r
             cq = c_r @ q
