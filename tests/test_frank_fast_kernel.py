@@ -184,7 +184,7 @@ def test_rank_one_solve_against_a_direct_complex_solve(case, weight):
     # (near-)singular; potentials (P + i up v^T) sigma and far-field sums hf v^T sigma, as the blend
     # (1 - weight) plain (the leading n x n block) + weight lid (all m unknowns), even and odd problems;
     # the systems the compiled solve leaves out (R near-singular) by the Python fallback
-    from striptheory.sections.frank_fast import _solve_block, _solve_fallback
+    from striptheory.sections.frank_fast import _solve_block, _solve_fallback, _solve_work
 
     rng = np.random.default_rng(11)
     m, n, nr = 9, 7, 2  # 7 hull rows, 2 lid rows (zero right-hand side there)
@@ -212,7 +212,7 @@ def test_rank_one_solve_against_a_direct_complex_solve(case, weight):
     h_a = np.zeros((1, nr), dtype=complex)
     fallback = np.zeros((1, 4), dtype=bool)
     args = (n, np.array([kk]), rhs[None], rhs_a[None], 0)
-    _solve_block(*args, 1, np.array([weight]), mats, phi_s, phi_a, h_s, h_a, fallback)
+    _solve_block(*args, 1, np.array([weight]), mats, phi_s, phi_a, h_s, h_a, fallback, _solve_work(m, nr))
     # the random case is solved by the rank-one update; the (near-)singular R (all m unknowns: the lid
     # systems) is left out
     assert not fallback.any() if case == "random" else (weight == 0.0 or fallback[0, 2:].any())

@@ -713,17 +713,36 @@ def frank_fast_frequencies(geometry, n, lid_on, lid_full, kks, rhs_s, rhs_a, tab
             np.empty((b, nf)), np.empty((b, nf)))
     fallback = np.zeros((b, 4), dtype=np.bool_)
     tflat = table.view(np.float64).ravel()  # (levels, nodes, nodes, order + 1, re / im), a view
+    vertex_work = _vertex_work(geometry[0].size, nf)
+    solve_work = _solve_work(nf, max(rhs_s.shape[2], rhs_a.shape[2]))
     for start in range(lo, hi, b):
         stop = min(hi, start + b)
-        _assemble_block(geometry, n, lid_on, lid_full, kks, tflat, start, stop, weight, mats)
-        _solve_block(n, kks, rhs_s, rhs_a, start, stop, weight, mats, phi_s, phi_a, h_s, h_a, fallback)
+        _assemble_block(geometry, n, lid_on, lid_full, kks, tflat, start, stop, weight, mats, vertex_work)
+        _solve_block(n, kks, rhs_s, rhs_a, start, stop, weight, mats, phi_s, phi_a, h_s, h_a, fallback,
+                     solve_work)
         if fallback.any():
             _solve_fallback(n, kks, rhs_s, rhs_a, start, weight, mats, phi_s, phi_a, h_s, h_a, fallback)
             fallback[:] = False
 
 
+def _vertex_work(nv: int, nf: int) -> tuple:
+    """Work arrays of :func:`_assemble_block` for ``nv`` vertices and ``nf`` unknowns: exp(K (zeta - i
+    eta)) at the vertices (complex), the F values direct and mirror (four real), a zero row (nf). Made
+    here, not in the compiled code: numba compiles its own ``np.empty`` for every array kind a kernel
+    allocates (~0.7 s of a first run for the kernels of a ``rao`` run, issue 19)."""
+    return (np.empty(nv, dtype=np.complex128), np.empty(nv), np.empty(nv), np.empty(nv), np.empty(nv),
+            np.zeros(nf))
+
+
+def _solve_work(nf: int, n_rhs: int) -> tuple:
+    """Work arrays of :func:`_solve_block` for ``nf`` unknowns and up to ``n_rhs`` right-hand sides:
+    the LU factors (nf, nf), the pivots (nf,) and the real right-hand sides (1 + 2 n_rhs, nf) (made in
+    Python, as :func:`_vertex_work`)."""
+    return np.empty((nf, nf)), np.empty(nf, dtype=np.int64), np.empty((1 + 2 * n_rhs, nf))
+
+
 @njit(cache=True, nogil=True)
-def _assemble_block(geometry, n, lid_on, lid_full, kks, tflat, lo, hi, weight, mats):
+def _assemble_block(geometry, n, lid_on, lid_full, kks, tflat, lo, hi, weight, mats, vertex_work):
     """Lid weights ``weight[lo:hi]`` and, for each wave number ``kk`` of ``kks[lo:hi]`` (row
     ``kk - lo`` of each array of ``mats`` = rmat_s, rmat_a, pmat_s, pmat_a, u_s, u_a, up_s, up_a, v_s,
     v_a), the even and odd influence matrices for the first ``nrow`` unknowns (n: hull only;
@@ -742,13 +761,7 @@ def _assemble_block(geometry, n, lid_on, lid_full, kks, tflat, lo, hi, weight, m
      prank_s, drank_s, prank_a, drank_a) = geometry
     nf = pa.size
     nl = nf - n
-    nv = gy_.size
-    ev = np.empty(nv, dtype=np.complex128)  # exp(K (zeta - i eta)) at the vertices
-    fdr = np.empty(nv)
-    fdi = np.empty(nv)
-    fmr = np.empty(nv)
-    fmi = np.empty(nv)
-    zero = np.zeros(nf)
+    ev, fdr, fdi, fmr, fmi, zero = vertex_work  # (_vertex_work) ev: exp(K (zeta - i eta)) at the vertices
     rm_s, rm_a, pm_s, pm_a, uu_s, uu_a, uup_s, uup_a, vv_s, vv_a = mats
     for w in range(lo, hi):
         kk = kks[w]
@@ -814,7 +827,7 @@ def _assemble_block(geometry, n, lid_on, lid_full, kks, tflat, lo, hi, weight, m
 
 
 @njit(cache=True, nogil=True)
-def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, h_a, fallback):
+def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, h_a, fallback, solve_work):
     """Solve the systems that :func:`_assemble_block` left in ``mats`` for the wave numbers
     ``kks[lo:hi]`` (plain and/or lid solution by ``weight``, even and odd) and add the potentials and
     far-field coefficients to rows ``lo:hi`` of the outputs.
@@ -830,16 +843,12 @@ def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, 
     or R is exactly singular, the system is not added here but marked in ``fallback[w - lo, q]``
     (q = 0, 1 plain even / odd, 2, 3 lid even / odd) for :func:`_solve_fallback`, which solves the
     complex system as a whole (5 of 2124 systems on the PDStrip-sized case: keeping that rare path
-    out of the compiled code saves its compilation). Work space (allocated here, per call):
-    ``work`` (m, m), ``piv`` (m,), ``xr`` (1 + 2 n_r, m), all real.
+    out of the compiled code saves its compilation). Work space ``solve_work`` (:func:`_solve_work`):
+    ``work`` (m, m), ``piv`` (m,), ``xr`` (1 + 2 n_r, m), real.
     """
     rm_s, rm_a, pm_s, pm_a, uu_s, uu_a, uup_s, uup_a, vv_s, vv_a = mats
     nf = rm_s.shape[1]
-    nrs = rhs_s.shape[2]
-    nra = rhs_a.shape[2]
-    work = np.empty((nf, nf))
-    piv = np.empty(nf, dtype=np.int64)
-    xr = np.empty((1 + 2 * max(nrs, nra), nf))
+    work, piv, xr = solve_work
     for w in range(lo, hi):
         kk = kks[w]
         x = weight[w]
@@ -888,7 +897,8 @@ def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, 
             vy = _dot(vm, y)
             ymax = 0.0
             for j in range(m):
-                ymax = max(ymax, abs(y[j]))
+                ay = abs(y[j])
+                ymax = ay if ay > ymax else ymax  # (no builtin max: its own compilation)
             grown = False
             for r in range(nr):
                 xa = xr[2 * r + 1, :m]
@@ -900,8 +910,10 @@ def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, 
                 for j in range(m):
                     sr = xa[j] + y[j] * t.imag
                     si = xb[j] - y[j] * t.real
-                    xmax = max(xmax, abs(xa[j]) + abs(xb[j]))
-                    smax = max(smax, abs(sr) + abs(si))
+                    ax = abs(xa[j]) + abs(xb[j])
+                    as_ = abs(sr) + abs(si)
+                    xmax = ax if ax > xmax else xmax
+                    smax = as_ if as_ > smax else smax
                     xa[j] = sr
                     xb[j] = si
                 if xmax + ymax * (abs(t.real) + abs(t.imag)) > GROWTH_MAX * smax:

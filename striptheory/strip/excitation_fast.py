@@ -319,10 +319,11 @@ def shared_excitation(model: StripModel, omega, sines, keys, fold: int, layout: 
     sines = np.ascontiguousarray(sines, dtype=float)
     per_n = max(1, int(base[-1]) // max(1, n_w)) * n_s * 3 * py.shape[0] + n_c * py.shape[0] * n_s
     step = max(1, SHARED_CHUNK_WORK // max(1, per_n))
+    work = (np.empty((2,) + py.shape), np.empty(n_s), np.empty(n_s))  # (made here: _shared_kernel)
     for lo in range(0, n_w, step):  # frequencies in chunks: Ctrl-C is taken between two compiled calls
         with compiled_section():
             _shared_kernel(k, sines, py, nrm, lnz, el, g1, g2, pot_re, pot_im, start, pair_i, lo,
-                           min(lo + step, n_w), sums, out)
+                           min(lo + step, n_w), sums, out, work)
     return list(sums), [out[base[c]:base[c + 1]] for c in range(n_c)]
 
 
@@ -375,17 +376,17 @@ def _cos_sin_array(x, c, sn):  # pragma: no cover - numba
 
 @njit(cache=True)
 def _shared_kernel(k, sines, py, nrm, lnz, el, g1, g2, pot_re, pot_im, start, pair_i, n_lo, n_hi, sums,
-                   out):  # pragma: no cover - numba
+                   out, work):  # pragma: no cover - numba
     """Fills ``sums`` (n_c, n, 6, n_s) and ``out`` of :func:`shared_excitation` for the wave frequencies
     ``n_lo <= n < n_hi``: per frequency and sin b the weights q (the formulas of
     :func:`_heading_kernel` without the x phase) and the panel sums, then the Haskind sums of that
     frequency's pairs ``start[c, n] <= kk < start[c, n + 1]``. The innermost loops run over the
-    stations (independent sums, each over the panels in their order: SIMD lanes, no reassociation)."""
+    stations (independent sums, each over the panels in their order: SIMD lanes, no reassociation).
+    ``work``: the weights q (2, n_q, n_s) and two (n_s,) sums, made by the caller (numba would compile
+    an ``np.empty`` of its own for them)."""
     n_q, n_s = py.shape
     n_c = sines.size
-    q = np.empty((2, n_q, n_s))
-    acc_re = np.empty(n_s)
-    acc_im = np.empty(n_s)
+    q, acc_re, acc_im = work
     for n in range(n_lo, n_hi):
         kn = k[n]
         for c in range(n_c):

@@ -164,8 +164,11 @@ def _fk_surge(panels: tuple, model: StripModel, omega, wave_direction) -> np.nda
     # b and pi - b have the same sin b (to round-off), hence the same station sums: each distinct once
     sin_u, which = np.unique(np.round(np.sin(betas), 14), return_inverse=True)
     kernel = _fk_surge_kernel if half else _fk_surge_kernel_full
+    # work arrays made here (numba compiles an np.empty of its own for each array kind a kernel makes)
+    g1 = np.empty(lnz.shape)
+    q = np.empty((sin_u.size, lnz.shape[0]), dtype=np.complex128)
     kernel(np.ascontiguousarray(k), sin_u, which.astype(np.int64).ravel(), np.cos(betas),
-           x, lnz, py, pz, model.rho * model.g, out)
+           x, lnz, py, pz, model.rho * model.g, out, g1, q)
     return out
 
 
@@ -192,7 +195,7 @@ def _filon_pair(phi, e):  # pragma: no cover - numba
 
 
 @njit(cache=True)
-def _fk_surge_kernel(k, sin_u, which, cos_b, x, lnz, py, pz, rho_g, out):  # pragma: no cover - numba
+def _fk_surge_kernel(k, sin_u, which, cos_b, x, lnz, py, pz, rho_g, out, g1, q):  # pragma: no cover - numba
     """``out[f, m]`` = the Froude-Krylov surge force of :func:`froude_krylov_surge_many` at wave number
     ``k[f]`` and heading m, of sin b ``sin_u[which[m]]`` and cos b ``cos_b[m]``, for panels that are
     mirror pairs (only the port ones given): station sums ``q_s = 2 sum_p G1 lnz cos(k y sin b)``, once
@@ -203,9 +206,7 @@ def _fk_surge_kernel(k, sin_u, which, cos_b, x, lnz, py, pz, rho_g, out):  # pra
     station sums. Two entry points with the loops written out in each (not one with a branch, nor
     shared small callees, which compile slower): the common symmetric case compiles and loads only
     this one."""
-    n_s, n_p = lnz.shape
-    g1 = np.empty((n_s, n_p))
-    q = np.empty((sin_u.size, n_s), dtype=np.complex128)
+    n_s, n_p = lnz.shape  # g1 (n_s, n_p), q (n_sin, n_s): work arrays
     for f in range(k.size):
         kf = k[f]
         ks = kf if kf > 0 else 1.0
@@ -228,7 +229,8 @@ def _fk_surge_kernel(k, sin_u, which, cos_b, x, lnz, py, pz, rho_g, out):  # pra
             u = which[m]
             alpha = kf * cos_b[m]
             tot = 0.0j
-            ex = np.exp(1j * alpha * x[0])  # exp(i alpha x_j), advanced by exp(i alpha h_j)
+            # exp(i alpha x_j), advanced by exp(i alpha h_j) (math calls: no complex exp to compile)
+            ex = complex(math.cos(alpha * x[0]), math.sin(alpha * x[0]))
             for j in range(n_s - 1):
                 h = x[j + 1] - x[j]
                 phi = alpha * h
@@ -240,12 +242,11 @@ def _fk_surge_kernel(k, sin_u, which, cos_b, x, lnz, py, pz, rho_g, out):  # pra
 
 
 @njit(cache=True)
-def _fk_surge_kernel_full(k, sin_u, which, cos_b, x, lnz, py, pz, rho_g, out):  # pragma: no cover - numba
+def _fk_surge_kernel_full(k, sin_u, which, cos_b, x, lnz, py, pz, rho_g, out, g1,
+                          q):  # pragma: no cover - numba
     """:func:`_fk_surge_kernel` over every panel (sections not symmetric about y = 0): complex station
     sums ``q_s = sum_p G1 lnz exp(i k y sin b)``."""
-    n_s, n_p = lnz.shape
-    g1 = np.empty((n_s, n_p))
-    q = np.empty((sin_u.size, n_s), dtype=np.complex128)
+    n_s, n_p = lnz.shape  # g1 (n_s, n_p), q (n_sin, n_s): work arrays
     for f in range(k.size):
         kf = k[f]
         ks = kf if kf > 0 else 1.0
@@ -271,7 +272,8 @@ def _fk_surge_kernel_full(k, sin_u, which, cos_b, x, lnz, py, pz, rho_g, out):  
             u = which[m]
             alpha = kf * cos_b[m]
             tot = 0.0j
-            ex = np.exp(1j * alpha * x[0])  # exp(i alpha x_j), advanced by exp(i alpha h_j)
+            # exp(i alpha x_j), advanced by exp(i alpha h_j) (math calls: no complex exp to compile)
+            ex = complex(math.cos(alpha * x[0]), math.sin(alpha * x[0]))
             for j in range(n_s - 1):
                 h = x[j + 1] - x[j]
                 phi = alpha * h
