@@ -104,14 +104,17 @@ def _show_warning(message, category, filename, lineno, file=None, line=None) -> 
     print(f"warning: {one_line(message)}", file=sys.stderr if file is None else file)
 
 
-def main(argv: list[str] | None = None) -> int:
+def main(argv: list[str] | None = None, *, hide_unused_dask: bool = False) -> int:
     """Run a sub-command; Ctrl-C (anywhere, start-up imports included) is one ``interrupted`` line and
-    exit 130, SIGTERM one ``terminated`` line and exit 143, with no temporary file left behind."""
+    exit 130, SIGTERM one ``terminated`` line and exit 143, with no temporary file left behind.
+
+    ``hide_unused_dask`` (the program, :func:`run_command_line`, whose process ends with the command):
+    for a command that does not use dask (:func:`_hide_unused_dask`), dask is made unimportable first."""
     from striptheory.interrupts import Terminated, handle_signals
 
     try:
         with handle_signals():
-            return _main(argv)
+            return _main(argv, hide_unused_dask=hide_unused_dask)
     except Terminated:
         print("terminated", file=sys.stderr)
         return 143
@@ -131,6 +134,22 @@ def main(argv: list[str] | None = None) -> int:
 
 #: the collector's threshold for its youngest generation in the program (:func:`run_command_line`)
 _GC_YOUNG = 10_000
+
+
+def _hide_unused_dask(command_module) -> bool:
+    """Make dask unimportable in this process (``sys.modules["dask"] = None``, the import system's own
+    way) unless ``command_module`` declares ``USES_DASK = True`` (``sweep``) or dask is imported
+    already; returns whether it did. Only for the program, whose process ends with the command.
+
+    Where dask is installed (the ``sweep`` and ``test`` extras), xarray imports ``dask.array`` (and
+    with it ``scipy.fft``, ``fftpack``, ``sparse``, ``special``) on the first Variable it makes, only
+    to ask whether the data are a dask array: 0.3-0.4 s CPU of a small ``rao`` process, none of which
+    the commands here use (their data are numpy arrays). xarray takes a dask that cannot be imported
+    as absent (its probe catches the ImportError), as in a core install (docs/startup.md)."""
+    if getattr(command_module, "USES_DASK", False) or "dask" in sys.modules:
+        return False
+    sys.modules["dask"] = None
+    return True
 
 
 #: thread pools of the BLAS and OpenMP runtimes in the ``striptheory`` program: one thread unless the
@@ -155,6 +174,7 @@ def run_command_line() -> None:
     traceback) leaves the ordinary way. :func:`main` itself returns (tests, scripts). The garbage
     collector's youngest generation is collected every :data:`_GC_YOUNG` allocations instead of 700,
     and the BLAS/OpenMP pools get one thread (:data:`BLAS_THREAD_ENV`) unless the environment sets them.
+    A command that does not use dask runs with dask hidden (:func:`_hide_unused_dask`).
     """
     import atexit
     import gc
@@ -168,7 +188,7 @@ def run_command_line() -> None:
     # 10 000 (young garbage waits for that many allocations: bounded, and rare in numpy code).
     young, *older = gc.get_threshold()
     gc.set_threshold(max(young, _GC_YOUNG), *older)
-    code = main()
+    code = main(hide_unused_dask=True)
     others = [t for t in threading.enumerate() if t is not threading.main_thread() and not t.daemon]
     run_exit_handlers = getattr(atexit, "_run_exitfuncs", None)  # CPython's own (undocumented)
     if others or run_exit_handlers is None:
@@ -182,13 +202,15 @@ def run_command_line() -> None:
     os._exit(code)
 
 
-def _main(argv: list[str] | None = None) -> int:
+def _main(argv: list[str] | None = None, *, hide_unused_dask: bool = False) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
     parser = build_parser(argv)
     args = parser.parse_args(argv)
     if not getattr(args, "_run", None):
         parser.print_help()
         return 2
+    if hide_unused_dask:
+        _hide_unused_dask(sys.modules[args._run.__module__])
     try:
         with warnings.catch_warnings():
             warnings.showwarning = _show_warning

@@ -59,7 +59,7 @@ def test_with_another_thread_alive_the_exit_is_the_ordinary_one():
 _BLAS = """
 import os, sys
 import striptheory.cli as cli
-cli.main = lambda: print("blas", [os.environ.get(v) for v in cli.BLAS_THREAD_ENV],
+cli.main = lambda **_: print("blas", [os.environ.get(v) for v in cli.BLAS_THREAD_ENV],
                          "numpy loaded" if "numpy" in sys.modules else "numpy not loaded") or 0
 cli.run_command_line()
 """

@@ -7,6 +7,8 @@ import argparse
 
 NAME = "sweep"
 HELP = "design sweep of hull/loading/method variants on a dask cluster -> folder of netCDF + sweep.nc"
+#: the program leaves dask importable for this command only (striptheory.cli._hide_unused_dask)
+USES_DASK = True
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
