@@ -719,11 +719,19 @@ def compute_rao(hull, loading=None, omega=None, wave_direction=None, forward_spe
     m_mat = inertia_matrix(cond.mass, cond.cog, cond.inertia, cond.reference_point)
     c_mat = hydrostatic_stiffness(model, cond.mass, cond.cog, cond.reference_point)
     centre = np.array([cond.cog[0], 0.0, cond.cog[2]])  # C44 about a point on the centre plane at G
-    gm_t = hydrostatic_stiffness(model, cond.mass, cond.cog, centre)[3, 3] / (cond.mass * model.g)
+    c_g = hydrostatic_stiffness(model, cond.mass, cond.cog, centre)
+    gm_t = c_g[3, 3] / (cond.mass * model.g)
     if gm_t <= 0:
         warnings.warn(f"{getattr(hull, 'name', 'hull')}: GMt = {gm_t:.3g} m <= 0 (z_G = {cond.cog[2]:.3g} m "
                       "from the waterline): the loading is not stable in roll; roll RAOs and the roll "
                       "natural period are meaningless", stacklevel=2)
+    # heave-pitch: stable iff C33 C55 - C35^2 > 0, i.e. C55 about the centre of flotation (any point's
+    # C55 less C35^2 / C33) > 0: GMl = that / (m g), independent of the reference point
+    gm_l = (c_g[4, 4] - c_g[2, 4] * c_g[4, 2] / c_g[2, 2]) / (cond.mass * model.g)
+    if gm_l <= 0:
+        warnings.warn(f"{getattr(hull, 'name', 'hull')}: GMl = {gm_l:.3g} m <= 0 (z_G = {cond.cog[2]:.3g} m "
+                      "from the waterline): the loading is not stable in pitch; heave and pitch RAOs and "
+                      "their natural periods are meaningless", stacklevel=2)
     force = coeffs.froude_krylov + coeffs.diffraction
     w_enc = coeffs.encounter_omega
     w_solve = np.where(w_enc < 0, -1.0, 1.0) * np.maximum(np.abs(w_enc), floor)

@@ -229,6 +229,31 @@ def test_an_unstable_loading_is_warned_with_its_gm():
         compute_rao(hull, None, **kw)  # the default loading is stable: no warning
 
 
+def test_a_loading_unstable_in_pitch_is_warned_with_its_gml():
+    # box sections: GMl = KB + IL / V - KG with IL about the centre of flotation (the heave-pitch
+    # stiffness C33 C55 - C35^2 > 0 iff GMl > 0); a G above the longitudinal metacentre, possible inside
+    # a short deep hull (a buoy: L = 10 m, T = 6 m, depth 15 m), is warned, with the hull's GMl, from
+    # any reference point
+    import re
+
+    hull = AnalyticHull(lpp=10.0, beam=8.0, draught=6.0)
+    t = hull.design_draught
+    area = quad(lambda x: 2.0 * hull.half_breadth(x), 0.0, hull.lpp, limit=200)[0]
+    x_f = quad(lambda x: 2.0 * x * hull.half_breadth(x), 0.0, hull.lpp, limit=200)[0] / area
+    i_l = quad(lambda x: 2.0 * (x - x_f) ** 2 * hull.half_breadth(x), 0.0, hull.lpp, limit=200)[0]
+    kg = t / 2 + i_l / (area * t) + 5.0
+    gml = t / 2 + i_l / (area * t) - kg
+    loading = dict(hull.default_loading, cog=[hull.default_loading["cog"][0], 0.0, kg])
+    kw = dict(omega=np.array([0.5]), wave_direction=[np.pi], forward_speed=[0.0],
+              section_solver=analytic_solver, roll_damping={"ikeda": False})
+    for ref in (None, [hull.lpp / 3, 0.0, -1.0]):
+        with pytest.warns(UserWarning) as rec:
+            compute_rao(hull, loading, reference_point=ref, **kw)
+        pitch = [str(r.message) for r in rec if "not stable in pitch" in str(r.message)]
+        assert len(pitch) == 1
+        assert float(re.search(r"GMl = (-?[\d.e+-]+) m", pitch[0]).group(1)) == pytest.approx(gml, abs=0.1)
+
+
 def test_a_planing_speed_is_warned():
     # Fn = U / sqrt(g L): 40 m/s on the 100 m hull is Fn 1.28, far beyond displacement speeds
     hull = AnalyticHull()
