@@ -260,6 +260,18 @@ def test_shared_path_in_frequency_blocks_equals_one_block(model, monkeypatch):
     calls.clear()
     blocks = strip_coefficients(*args, surge_added_mass=A11_ZERO, progress=calls.append)
     assert sum(calls) == 3 * 7
+    # ... and the bar moves with the blocks, not only after the last one: steps between the blocks
+    events = []
+    shared = assembly.shared_excitation
+    monkeypatch.setattr(assembly, "shared_excitation",
+                        lambda *a, **k: events.append("block") or shared(*a, **k))
+    strip_coefficients(*args, surge_added_mass=A11_ZERO, progress=events.append)
+    starts = [i for i, e in enumerate(events) if e == "block"]
+    assert len(starts) > 2
+    steps = [e for e in events if e != "block"]
+    assert sum(steps) == 3 * 7 and min(steps) >= 1
+    assert all(isinstance(e, int) for e in steps)
+    assert sum(e for e in events[:starts[len(starts) // 2]] if e != "block") >= 3 * 7 // 3  # by mid-way
     for name in ("froude_krylov", "diffraction", "added_mass", "radiation_damping"):
         a, b = getattr(blocks, name), getattr(one, name)
         assert np.max(np.abs(a - b)) <= 1e-13 * np.max(np.abs(b))

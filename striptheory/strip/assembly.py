@@ -96,7 +96,8 @@ def strip_coefficients(model: StripModel, omega, wave_direction, forward_speed, 
     speed_terms : "stf" or "gb": radiation (:mod:`striptheory.strip.radiation`) and diffraction
         (:mod:`striptheory.strip.excitation`) from the same sectional force.
     omega_floor : lowest |omega_e| for the 2-D data (default: the grid minimum).
-    progress : called with the number of (U, beta) pairs done since the last call.
+    progress : called with the number of (U, beta) pairs done since the last call (a large sweep in
+        frequency blocks: their share as the blocks are done, whole pairs, so the calls sum to the pairs).
     water_depth : h [m]; finite: the finite-depth incident wave (wave number, encounter frequency,
         Froude-Krylov pressure and the diffraction forcing, :mod:`striptheory.finite_depth`); the 2-D
         potentials are those of the model's section solver (finite depth if the model was built with
@@ -244,12 +245,17 @@ def _excitation_by_sine(model, omega, betas, speeds, we, weff, x_ref, y_ref, t, 
     per_frequency = (sum(kc.size for _, kc, _ in classes) / n_w * n_s * 3 * 16
                      + len(classes) * 6 * n_s * 8)
     block = max(1, int(SHARED_BLOCK_BYTES // max(per_frequency, 1.0)))
+    # progress in (U, beta) pairs, as the frequency blocks and their headings are done: after heading
+    # number `done` of the block [lo, hi), floor(pairs (lo + (hi - lo) done / n_b) / n_w) in all
+    n_b = betas.size
+    pairs_all, reported = n_b * speeds.size, 0
     for lo in range(0, n_w, block):
         hi = min(lo + block, n_w)
         part = slice(lo, hi)
         spans = [np.searchsorted(kc, [lo * n_grid, hi * n_grid]) for _, kc, _ in classes]
         block_keys = [kc[a:b] - lo * n_grid for (_, kc, _), (a, b) in zip(classes, spans, strict=True)]
         all_sums, all_pairs = shared_excitation(model, omega[part], class_sines, block_keys, parity, layout)
+        done = 0
         for (members, _, inverse), (first, _), sums, pairs in zip(classes, spans, all_sums, all_pairs,
                                                                   strict=True):
             for jb, ib in enumerate(members):
@@ -257,8 +263,12 @@ def _excitation_by_sine(model, omega, betas, speeds, we, weff, x_ref, y_ref, t, 
                                idx[:, ib, part], tt[:, ib, part], inverse[:, :, jb, part] - first, sums,
                                pairs, x_ref, y_ref, t, speed_terms, fraction, surge_ratio, fk[:, ib, part],
                                fd[:, ib, part])
-                if progress is not None and hi == n_w:
-                    progress(speeds.size)
+                done += 1
+                if progress is not None:
+                    target = pairs_all * (lo * n_b + (hi - lo) * done) // (n_w * n_b)
+                    if target > reported:
+                        progress(target - reported)
+                        reported = target
 
 
 def _heading_block(model, omega, amp, b, speeds, w_e, idx, tt, inverse, sums, pairs, x_ref, y_ref, t,
