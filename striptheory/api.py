@@ -277,16 +277,8 @@ def default_section_solver(method: str, water_depth: float = math.inf) -> Sectio
         return _finite_depth_solver(method, float(water_depth))
 
     def solver(contours, omega, rho, g, setups=None):
-        try:
-            from striptheory.sections.solve import solve_sections
-        except ImportError:  # pragma: no cover - older trees
-            solve_sections = None
-        if solve_sections is None:
-            mod = "frank" if method == "frank" else "lewis"
-            one = getattr(__import__(f"striptheory.sections.{mod}", fromlist=["x"]), f"solve_{mod}")
+        from striptheory.sections.solve import solve_sections
 
-            def solve_sections(cs, w, method, rho, g):
-                return [one(c, w, rho=rho, g=g) for c in cs]
         # vanishing end sections (fewer than 3 points or ~zero area) cannot be panelled: zero data
         a_max = max(c.area for c in contours)
         ok = [c.y.size >= 3 and c.area > 1e-6 * a_max for c in contours]

@@ -516,7 +516,8 @@ def solve_frank(
     """
     deep = isinstance(water_depth, int | float) and math.isinf(water_depth) and water_depth > 0
     options = (n_panels, spacing, irregular, n_lid, curvature_correction, kernel)
-    kept = setups.get(id(contour)) if setups is not None and deep and kernel == "fast" else None
+    reusable = setups is not None and deep and kernel == "fast"  # a set-up to keep or take up
+    kept = setups.get(id(contour)) if reusable else None
     if kept is not None and kept[0] is contour and kept[1] == options:
         om, kk = _checked(contour, omega, rho, g, irregular, kernel)
         if not float(kk.max()) <= kept[2]:
@@ -526,7 +527,7 @@ def solve_frank(
     if kept is None:
         om, kk, panels, nrm, curv = _prepare(contour, omega, rho, g, n_panels, spacing, irregular, n_lid,
                                              curvature_correction, kernel)
-        setup = [] if setups is not None and deep and kernel == "fast" else None
+        setup = [] if reusable else None
     else:
         panels, nrm, curv, setup = kept[3:]
     length = panels.length

@@ -27,6 +27,7 @@ from striptheory.strip.excitation import (
 )
 from striptheory.strip.excitation_fast import (
     COS_SIN_MAX_ARGUMENT,
+    FOLDED_MODE_FACTOR,
     froude_krylov_from_sums,
     heading_excitation,
     port_layout,
@@ -205,11 +206,6 @@ def _excitation_by_heading(model, omega, betas, speeds, we, x_ref, y_ref, t, par
                 progress(1)
 
 
-#: the factor of the folded incident normal velocity per mode (sway, heave, roll):
-#: :func:`striptheory.strip.excitation_fast.shared_excitation`
-_FOLD_FACTOR = np.array([1j, 1.0, 1j])
-
-
 def _excitation_by_sine(model, omega, betas, speeds, we, weff, x_ref, y_ref, t, parity, speed_terms,
                         fraction, surge_ratio, fk, fd, progress) -> None:
     """Froude-Krylov and diffraction forces in deep water on mirror-image panels, into ``fk``, ``fd``.
@@ -279,7 +275,7 @@ def _heading_block(model, omega, amp, b, speeds, w_e, idx, tt, inverse, sums, pa
     n_w, n_s = omega.size, model.x.size
     phase = x_phase(model, omega, b, x_ref, y_ref)
     fk_strip = froude_krylov_from_sums(model, omega, b, sums, phase, x_ref)
-    factor = -(amp[:, None] * phase)[:, :, None] * _FOLD_FACTOR
+    factor = -(amp[:, None] * phase)[:, :, None] * FOLDED_MODE_FACTOR
     w1 = tt[:, :, None, None]
     sums_e = (1.0 - w1) * pairs[inverse[0]] + w1 * pairs[inverse[1]]
     neg = w_e < 0

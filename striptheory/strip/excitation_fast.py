@@ -265,6 +265,11 @@ def port_layout(model: StripModel, fold: int) -> tuple:
     return py, pz, plen, nrm, pot_re, pot_im
 
 
+#: the factor per mode (sway, heave, roll) of the folded Haskind sums of :func:`shared_excitation`:
+#: the contraction is ``a (1j P_0, P_1, 1j P_2)``
+FOLDED_MODE_FACTOR = np.array([1j, 1.0, 1j])
+
+
 def shared_excitation(model: StripModel, omega, sines, keys, fold: int, layout: tuple | None = None
                       ) -> tuple[list[np.ndarray], list[np.ndarray]]:
     """The heading-independent panel sums and the Haskind sums of every sin b, on the port panels of

@@ -136,6 +136,11 @@ class RollDamping:
 # ------------------------------------------------------------------------------------------------
 # Friction (Kato 1958, Ikeda's speed correction)
 
+#: Kato's ``Cf = LAMINAR Rn^(-1/2) + TURBULENT Rn^(-TURBULENT_POWER)``,
+#: ``Rn = RN_FACTOR r_f^2 phi_a^2 / (T nu)``
+_KATO_LAMINAR, _KATO_TURBULENT, _KATO_TURBULENT_POWER, _KATO_RN_FACTOR = 1.328, 0.014, 0.114, 3.22
+
+
 def kato_friction_coefficient(reynolds):
     """Kato's skin-friction coefficient of a rolling hull, laminar plus turbulent term.
 
@@ -143,7 +148,7 @@ def kato_friction_coefficient(reynolds):
     period (Kato 1958, as quoted by Himeno 1981).
     """
     rn = np.asarray(reynolds, dtype=float)
-    return 1.328 * rn**-0.5 + 0.014 * rn**-0.114
+    return _KATO_LAMINAR * rn**-0.5 + _KATO_TURBULENT * rn**-_KATO_TURBULENT_POWER
 
 
 def _friction(area, r_f, omega, phi_a, u, lpp, rho, nu):
@@ -153,8 +158,9 @@ def _friction(area, r_f, omega, phi_a, u, lpp, rho, nu):
     amplitudes needs a power per frequency and per amplitude, not per entry)."""
     omega = np.asarray(omega, dtype=float)
     phi_a = np.asarray(phi_a, dtype=float)
-    cw = 3.22 * r_f**2 * omega / (2.0 * np.pi * nu)
-    cf = 1.328 * cw**-0.5 / phi_a + 0.014 * (cw**-0.114 * phi_a**-0.228)
+    cw = _KATO_RN_FACTOR * r_f**2 * omega / (2.0 * np.pi * nu)
+    cf = (_KATO_LAMINAR * cw**-0.5 / phi_a
+          + _KATO_TURBULENT * (cw**-_KATO_TURBULENT_POWER * phi_a**(-2.0 * _KATO_TURBULENT_POWER)))
     b0 = 4.0 / (3.0 * np.pi) * rho * area * r_f**3 * phi_a * omega * cf
     return b0 * (1.0 + 4.1 * u / (omega * lpp))
 
