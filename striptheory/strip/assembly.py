@@ -24,6 +24,7 @@ from striptheory.strip.excitation import (
     froude_krylov,
     incident_normal_velocity,
     mirror_parity,
+    x_phase,
 )
 from striptheory.strip.excitation_fast import (
     COS_SIN_MAX_ARGUMENT,
@@ -33,7 +34,6 @@ from striptheory.strip.excitation_fast import (
     port_layout,
     shared_excitation,
     trig_table,
-    x_phase,
 )
 from striptheory.strip.model import StripModel
 from striptheory.strip.radiation import (

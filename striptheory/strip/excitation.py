@@ -39,6 +39,7 @@ For omega_e < 0 the potentials are the conjugates of those at
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -117,8 +118,16 @@ def incident_wave(model: StripModel, omega, beta: float, x_ref: float, y_ref: fl
         arg = (k[:, None, None] * np.sin(beta)) * model.panel_y[None]
         e_y = np.cos(arg) + 1j * np.sin(arg)
     e_p = exp_kz * e_y
-    phase = np.exp(1j * k[:, None] * ((model.x[None, :] - x_ref) * np.cos(beta) - y_ref * np.sin(beta)))
-    return IncidentWave(omega, k, float(beta), float(x_ref), float(y_ref), e_p, phase, e_y, depth)
+    return IncidentWave(omega, k, float(beta), float(x_ref), float(y_ref), e_p,
+                        x_phase(model, omega, beta, x_ref, y_ref), e_y, depth)
+
+
+def x_phase(model: StripModel, omega, beta: float, x_ref: float, y_ref: float) -> np.ndarray:
+    """``exp(i k ((x - x_ref) cos b - y_ref sin b))`` (n, n_s) at the stations, k = omega^2 / g (deep
+    water): the incident wave's phase of each station relative to the reference point."""
+    k = np.asarray(omega, dtype=float) ** 2 / model.g
+    pa = k[:, None] * ((model.x - x_ref)[None, :] * math.cos(beta) - y_ref * math.sin(beta))
+    return np.cos(pa) + 1j * np.sin(pa)
 
 
 def _global(model: StripModel, sectional: np.ndarray, x_ref: float) -> np.ndarray:

@@ -430,17 +430,11 @@ def _shared_kernel(k, sines, py, nrm, lnz, el, g1, g2, pot_re, pot_im, start, pa
                         out[kk, s, m] = complex(acc_re[s], acc_im[s])
 
 
-def x_phase(model: StripModel, omega, beta: float, x_ref: float, y_ref: float) -> np.ndarray:
-    """``exp(i k ((x - x_ref) cos b - y_ref sin b))`` (n, n_s), k = omega^2 / g."""
-    k = np.asarray(omega, dtype=float) ** 2 / model.g
-    pa = k[:, None] * ((model.x - x_ref)[None, :] * math.cos(beta) - y_ref * math.sin(beta))
-    return np.cos(pa) + 1j * np.sin(pa)
-
-
 def froude_krylov_from_sums(model: StripModel, omega, beta: float, sums: np.ndarray, phase: np.ndarray,
                             x_ref: float) -> np.ndarray:
     """The Froude-Krylov force (n, 6) in the strip frame of one heading from the panel sums of its
-    sin b (:func:`shared_excitation`) and its x phase (:func:`x_phase`); as
+    sin b (:func:`shared_excitation`) and its x phase
+    (:func:`striptheory.strip.excitation.x_phase`); as
     :func:`striptheory.strip.excitation.froude_krylov` (deep water)."""
     omega = np.asarray(omega, dtype=float)
     k = omega**2 / model.g
