@@ -165,6 +165,20 @@ def strip_coefficients(model: StripModel, omega, wave_direction, forward_speed, 
                              diffraction=fd, added_mass_inf=a_inf, reference_point=ref)
 
 
+def _sine_keys(betas: np.ndarray) -> np.ndarray:
+    """sin b of each heading rounded to 14 digits: b and pi - b (equal sin b to round-off) get the same
+    key, so that the heading-independent work of a sin b is done once for both."""
+    return np.round(np.sin(betas), 14)
+
+
+def _surge_diffraction(fk_surge, w_e, omega, surge_ratio):
+    """Surge diffraction force: added mass times the (encounter-frequency) fluid acceleration, i.e. the
+    Froude-Krylov surge force ``fk_surge`` scaled by A11 / (rho V) (``surge_ratio``) and omega_e / omega
+    (G.I. Taylor / Morison); A11 is the zero-frequency value, the long-wave limit in which the Taylor
+    term is exact (docs/strip_theory.md, "Causal surge added mass")."""
+    return surge_ratio * (w_e / omega) * fk_surge
+
+
 def _excitation_by_heading(model, omega, betas, speeds, we, x_ref, y_ref, t, parity, speed_terms, fraction,
                            surge_ratio, omega_floor, water_depth, fk, fd, progress) -> None:
     """Froude-Krylov and diffraction forces heading by heading (finite depth, or panels that are not
@@ -174,9 +188,9 @@ def _excitation_by_heading(model, omega, betas, speeds, we, x_ref, y_ref, t, par
         from striptheory.finite_depth import incident_wave as finite_depth_wave
     n_b = betas.size
     factors = None if finite else depth_factors(model, omega**2 / model.g)
-    # cos, sin of k y sin b: b and pi - b share them (sin equal to round-off); the headings taken in
-    # the order of sin b, so that only one table is kept at a time
-    sines = [round(float(np.sin(b)), 14) for b in betas]
+    # cos, sin of k y sin b: b and pi - b share them; the headings taken in the order of sin b, so that
+    # only one table is kept at a time
+    sines = _sine_keys(betas).tolist()
     trig_key, trig = None, None
     for ib in sorted(range(n_b), key=lambda i: sines[i]):
         b = betas[ib]
@@ -196,11 +210,7 @@ def _excitation_by_heading(model, omega, betas, speeds, we, x_ref, y_ref, t, par
             fk[iu, ib] = fk_b
             fd_strip = diffraction(model, omega, w_e, b, u, x_ref, y_ref, omega_floor, wave=wave,
                                    speed_terms=speed_terms, fraction=fraction, dphi=dphi, parity=parity)
-            # surge diffraction: added mass times the (encounter-frequency) fluid acceleration, i.e. the
-            # Froude-Krylov surge force scaled by A11 / (rho V) and omega_e / omega (G.I. Taylor/Morison);
-            # A11 is the zero-frequency value, the long-wave limit in which the Taylor term is exact
-            # (docs/strip_theory.md, "Causal surge added mass")
-            fd_strip[:, 0] = surge_ratio * (w_e / omega) * fk_strip[:, 0]
+            fd_strip[:, 0] = _surge_diffraction(fk_strip[:, 0], w_e, omega, surge_ratio)
             fd[iu, ib] = fd_strip @ t
             if progress is not None:
                 progress(1)
@@ -229,7 +239,7 @@ def _excitation_by_sine(model, omega, betas, speeds, we, weff, x_ref, y_ref, t, 
     row = np.arange(n_w) * n_grid
     lo_key = np.where(tt == 1.0, idx1, idx) + row             # a zero weight shares the other point's sum
     hi_key = np.where(tt == 0.0, idx, idx1) + row
-    sines = np.round(np.sin(betas), 14)
+    sines = _sine_keys(betas)
     classes = []
     for sin_b in np.unique(sines):
         members = np.flatnonzero(sines == sin_b)
@@ -285,8 +295,7 @@ def _heading_block(model, omega, amp, b, speeds, w_e, idx, tt, inverse, sums, pa
                                         np.repeat(speeds, n_w), x_ref, idx.ravel(), tt.ravel(),
                                         speed_terms=speed_terms, fraction=fraction)
     fd_strip = fd_strip.reshape(speeds.size, n_w, 6)
-    # surge diffraction as in _excitation_by_heading
-    fd_strip[:, :, 0] = surge_ratio * (w_e / omega) * fk_strip[:, 0]
+    fd_strip[:, :, 0] = _surge_diffraction(fk_strip[:, 0], w_e, omega, surge_ratio)
     fk[...] = fk_strip @ t
     fd[...] = fd_strip @ t
 
