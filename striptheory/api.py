@@ -474,10 +474,8 @@ def roll_damping_model(hull, model: StripModel, condition: Condition, options: R
                   bilge_keels=bk)
         # speed-independent: once for all speeds, and once per hull, condition and zg (Hull._memoized;
         # an IkedaHull is immutable: tuples, frozen dataclasses, a read-only array)
-        memo = getattr(hull, "_memoized", None)
         key = ("ikeda_hull", float(condition.draught), float(condition.trim), kw["zg"])
-        kw["hull_part"] = (memo(key, lambda: ikeda_hull(sections, kw["zg"])) if callable(memo)
-                           else ikeda_hull(sections, kw["zg"]))
+        kw["hull_part"] = _hull_memo(hull, key, lambda: ikeda_hull(sections, kw["zg"]))
 
     table = None
     if kw is not None:
@@ -822,9 +820,8 @@ def _surge_zero_frequency(hull, cond, volume: float, rho: float, option: str) ->
             res = double_body_added_mass(hull, cond.draught, cond.trim, rho=rho, surge_only=True)
             return float(res.m11), int(res.n_panels)
         # once per hull and condition (Hull._memoized: the hull's geometry is fixed)
-        memo = getattr(hull, "_memoized", None)
         key = ("double_body_m11", float(cond.draught), float(cond.trim), float(rho))
-        m11, n_panels = memo(key, solve) if callable(memo) else solve()
+        m11, n_panels = _hull_memo(hull, key, solve)
         return m11, (f"panel: 3-D Rankine double body (rigid free surface), {n_panels} panels on the "
                      "port half, striptheory.bem3d")
     if option == "lamb":
@@ -847,10 +844,16 @@ def _surge_pair(hull, model: StripModel, a11: float, option: str):
         for v in (pair.nu, pair.damping, pair.added_mass):
             v.setflags(write=False)
         return pair
-    memo = getattr(hull, "_memoized", None)
-    if not callable(memo) or option == "none":
+    if option == "none":
         return compute()
-    return memo(("surge_pair", _model_digest(model), float(a11), option), compute)
+    return _hull_memo(hull, ("surge_pair", _model_digest(model), float(a11), option), compute)
+
+
+def _hull_memo(hull, key: tuple, compute):
+    """``compute()``, once per hull and ``key`` where the hull memoizes (:class:`Hull`'s ``_memoized``:
+    its geometry is fixed), every time for other hull-like objects."""
+    memo = getattr(hull, "_memoized", None)
+    return memo(key, compute) if callable(memo) else compute()
 
 
 def _model_digest(model: StripModel) -> bytes:
