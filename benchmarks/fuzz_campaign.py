@@ -330,6 +330,15 @@ _NAN = re.compile(r"(?<![A-Za-z_.])(nan|inf)(?![A-Za-z_])", re.IGNORECASE)  # no
 #: lines that echo text fields of the input (hull.toml's name and source): a mutated name "S-inf" or
 #: source "Journee (nan)" is the user's text, not a non-finite number
 _ECHO = ("hull: ", "source: ")
+#: names printed by the commands that hold "inf" (the export's report "A(inf): the dataset's, ..."): not
+#: a non-finite number
+_NAMES_WITH_INF = ("A(inf)",)
+
+
+def _without_names(line: str) -> str:
+    for name in _NAMES_WITH_INF:
+        line = line.replace(name, "")
+    return line
 
 
 def _output_has_nan(paths) -> bool:
@@ -375,7 +384,7 @@ def run_case(argv, names, case_dir: Path, limit: float):
         return "traceback", tb.strip().splitlines()[-1], tb
     if rc == 0:
         printed = out.getvalue() + stderr
-        nan_printed = [ln for ln in printed.splitlines() if _NAN.search(ln)
+        nan_printed = [ln for ln in printed.splitlines() if _NAN.search(_without_names(ln))
                        and not ln.startswith(("warning:", *_ECHO))]
         if nan_printed or _output_has_nan(outputs):
             return "nan", (nan_printed or ["in the output file"])[0][:200], None

@@ -210,4 +210,23 @@ def read_netcdf(path: str | os.PathLike) -> xr.Dataset:
     for name in ("radiating_dof", "influenced_dof", "dof"):
         if name in ds.coords:
             ds.coords[name] = ds.coords[name].astype(str)
+    for name in POINT_ATTRIBUTES:
+        if name in ds.attrs:
+            ds.attrs[name] = point_attribute(ds.attrs[name], f"{path}: attribute {name!r}")
     return ds
+
+
+#: dataset attributes that are points (x, y, z) [m]: read back as three finite floats
+POINT_ATTRIBUTES = ("reference_point", "cog", "centre_of_buoyancy")
+
+
+def point_attribute(value, where: str) -> np.ndarray:
+    """A point attribute as (3,) floats (netCDF keeps it as an array; a space-separated string is
+    accepted); InputError naming ``where`` unless it is three finite numbers."""
+    try:
+        p = np.asarray(value.split() if isinstance(value, str) else value, dtype=float).ravel()
+    except (TypeError, ValueError):
+        p = None
+    if p is None or p.size != 3 or not np.all(np.isfinite(p)):
+        raise InputError(f"{where} = {value!r}: need three finite numbers (x, y, z) [m]")
+    return p

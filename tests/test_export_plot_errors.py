@@ -47,6 +47,14 @@ def _inf_stiffness(ds):
     return ds
 
 
+def _attr(name, value):
+    def modify(ds):
+        ds = ds.copy()
+        ds.attrs[name] = value
+        return ds
+    return modify
+
+
 def _two_dofs(ds):
     return ds.sel(influenced_dof=["Heave", "Pitch"], radiating_dof=["Heave", "Pitch"])
 
@@ -73,6 +81,10 @@ CASES = [
     ("no-C-wamit", lambda ds: ds.drop_vars("hydrostatic_stiffness"), "wamit", ["'hydrostatic_stiffness'"]),
     ("no-C-bemio", lambda ds: ds.drop_vars("hydrostatic_stiffness"), "bemio", ["'hydrostatic_stiffness'"]),
     ("no-Ainf-netcdf", lambda ds: ds.drop_vars("added_mass_inf"), "netcdf", ["'added_mass_inf'"]),
+    # point attributes (found by benchmarks/fuzz_campaign.py: a 2-vector cog was a traceback)
+    ("cog-2-bemio", _attr("cog", [1.0, 2.0]), "bemio", ["attribute 'cog'", "three finite numbers"]),
+    ("ref-nan-netcdf", _attr("reference_point", [np.nan, 0.0, 0.0]), "netcdf", ["'reference_point'"]),
+    ("cob-text-wamit", _attr("centre_of_buoyancy", "x"), "wamit", ["'centre_of_buoyancy'"]),
 ]
 
 
@@ -267,3 +279,12 @@ def test_simulate_accepts_the_single_heading_layout(tmp_path, capsys):
         assert main(["simulate", str(src), *common, "-o", str(src.with_suffix(".ts.nc"))]) == 0
     a, b = read_netcdf(full.with_suffix(".ts.nc")), read_netcdf(one.with_suffix(".ts.nc"))
     np.testing.assert_allclose(b["motion"].values, a["motion"].values, rtol=1e-10, atol=1e-14)
+
+
+def test_point_attributes_read_back_as_three_floats(tmp_path):
+    # as written (arrays) and as a space-separated string (another writer's netCDF)
+    src = tmp_path / "r.nc"
+    write_netcdf(_attr("cog", "12.5 0 -0.25")(_attr("reference_point", [1.0, 0.0, 2.0])(_ds())), src)
+    ds = read_netcdf(src)
+    assert ds.attrs["cog"].tolist() == [12.5, 0.0, -0.25]
+    assert ds.attrs["reference_point"].tolist() == [1.0, 0.0, 2.0]

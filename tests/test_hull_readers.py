@@ -145,6 +145,13 @@ def test_unknown_inputs():
         load_hull("barge:L=10,B=2")
     with pytest.raises(InputError, match="parameter B = 'x' is not a number"):
         load_hull("barge:L=10,B=x,T=1")
+    # dimensions out of all proportion (found by benchmarks/fuzz_campaign.py: B = 1e-300 m was refused
+    # only later, as a zero-area station, naming nothing of the generator)
+    with pytest.raises(InputError, match=r"barge:L=20,B=1e-300.*B = 1e-300 m is out of proportion"):
+        load_hull("barge:L=20,B=1e-300,T=2,D=4")
+    with pytest.raises(InputError, match=r"T = 1e\+09 m is out of proportion"):
+        load_hull("barge:L=1e-3,B=1e-3,T=1e9,D=2e9")
+    assert load_hull("barge:L=1e4,B=0.5,T=0.1").lpp == 1e4  # a long thin barge is fine
 
 
 def test_hull_toml_reading_and_errors(tmp_path):

@@ -92,6 +92,10 @@ def wigley_hull(model: str = "III", n_stations: int = 41, n_points: int = 61,
     )
 
 
+#: smallest ratio of a barge's beam, draught or depth to its length (and of L to each of them)
+BARGE_PROPORTION = 1e-6
+
+
 def barge_hull(L: float, B: float, T: float, D: float | None = None, n_stations: int = 11,  # noqa: N803
                rho: float = RHO_SEA_WATER) -> Hull:
     """Rectangular barge of length L, beam B, design draught T and depth D (default 2 T) [m].
@@ -105,6 +109,12 @@ def barge_hull(L: float, B: float, T: float, D: float | None = None, n_stations:
             raise InputError(f"{shown(spec)}: {name} must be a positive number, got {value:g}")
     if D <= T:
         raise InputError(f"{shown(spec)}: depth D = {D:g} m must exceed the draught T = {T:g} m")
+    for name, value in (("B", B), ("T", T), ("D", D)):
+        # beyond, the sections are degenerate at the geometry's own tolerances (a B of 1e-300 m was
+        # refused later as a "zero area" of station 0, naming nothing of the generator)
+        if not BARGE_PROPORTION <= value / L <= 1.0 / BARGE_PROPORTION:
+            raise InputError(f"{shown(spec)}: {name} = {value:g} m is out of proportion with L = {L:g} m "
+                             f"(need {BARGE_PROPORTION:g} L <= {name} <= {1.0 / BARGE_PROPORTION:g} L)")
     y = np.array([0.0, 0.5 * B, 0.5 * B])
     z = np.array([0.0, 0.0, D])
     stations = [StationContour(float(x), y, z, f"station {i}")

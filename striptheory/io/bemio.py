@@ -58,9 +58,14 @@ def _put_text(h5, path, text):
     h5.create_dataset(path, data=np.bytes_(text))
 
 
-def _point(value) -> np.ndarray:
-    """A 3-vector attribute (netCDF may store it as an array or a space-separated string)."""
-    return np.asarray(value.split() if isinstance(value, str) else value, dtype=float).ravel()[:3]
+def _point(ds: xr.Dataset, name: str, default=None) -> np.ndarray:
+    """The point attribute ``name`` of ``ds`` (:func:`striptheory.dataset.point_attribute`; InputError
+    unless three finite numbers), ``default`` where it is absent."""
+    from striptheory.dataset import point_attribute
+
+    if name not in ds.attrs:
+        return np.asarray(default, dtype=float)
+    return point_attribute(ds.attrs[name], f"BEMIO export: attribute {name!r}")
 
 
 def write_bemio_h5(
@@ -136,12 +141,12 @@ def write_bemio_h5(
             _put_text(h5, "simulation_parameters/water_depth", "infinite")
         else:
             _put(h5, "simulation_parameters/water_depth", depth, "Water depth", "m")
-        ref = _point(ds.attrs.get("reference_point", [0.0, 0.0, 0.0]))
+        ref = _point(ds, "reference_point", np.zeros(3))
         p = "body1/properties/"
         _put(h5, p + "body_number", 1, "Number of rigid body from the BEM simulation")
         # attributes of compute_rao, hydro frame (x from AP, y, z from the waterline), like the reference
-        cg = _point(ds.attrs["cog"]) - ref if "cog" in ds.attrs else np.zeros(3)
-        cb = _point(ds.attrs["centre_of_buoyancy"]) - ref if "centre_of_buoyancy" in ds.attrs else np.zeros(3)
+        cg = _point(ds, "cog", ref) - ref
+        cb = _point(ds, "centre_of_buoyancy", ref) - ref
         _put(h5, p + "cg", cg, "Center of gravity (relative to the reference point)", "m")
         _put(h5, p + "cb", cb, "Center of buoyancy (relative to the reference point)", "m")
         mass = float(d1["inertia_matrix"].values[0, 0]) if "inertia_matrix" in d1 else np.nan
