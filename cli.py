@@ -5,11 +5,9 @@ The command line lives in :mod:`striptheory.cli` (the installed ``striptheory`` 
 It is not installed.
 """
 
-import sys
-
-from striptheory.cli import build_parser, main
+from striptheory.cli import build_parser, main, run_command_line
 
 __all__ = ["build_parser", "main"]
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run_command_line()

@@ -717,7 +717,8 @@ def compute_rao(hull, loading=None, omega=None, wave_direction=None, forward_spe
                       "natural period are meaningless", stacklevel=2)
     # heave-pitch: stable iff C33 C55 - C35^2 > 0, i.e. C55 about the centre of flotation (any point's
     # C55 less C35^2 / C33) > 0: GMl = that / (m g), independent of the reference point
-    gm_l = (c_g[4, 4] - c_g[2, 4] * c_g[4, 2] / c_g[2, 2]) / (cond.mass * model.g)
+    gm_l = ((c_g[4, 4] - c_g[2, 4] * c_g[4, 2] / c_g[2, 2]) / (cond.mass * model.g) if c_g[2, 2] > 0
+            else np.inf)  # (no waterplane: a hull-like object, not a Hull, which refuses it)
     if gm_l <= 0:
         warnings.warn(f"{getattr(hull, 'name', 'hull')}: GMl = {gm_l:.3g} m <= 0 (z_G = {cond.cog[2]:.3g} m "
                       "from the waterline): the loading is not stable in pitch; heave and pitch RAOs and "

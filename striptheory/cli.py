@@ -95,7 +95,7 @@ def build_parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
         module = importlib.import_module(f"{commands.__name__}.{info.name}")
         p = sub.add_parser(module.NAME, help=module.HELP, description=module.HELP)
         module.add_arguments(p)
-        p.set_defaults(_run=module.run)
+        p.set_defaults(_run=module.run, _module=module)
     return parser
 
 
@@ -210,7 +210,7 @@ def _main(argv: list[str] | None = None, *, hide_unused_dask: bool = False) -> i
         parser.print_help()
         return 2
     if hide_unused_dask:
-        _hide_unused_dask(sys.modules[args._run.__module__])
+        _hide_unused_dask(args._module)
     try:
         with warnings.catch_warnings():
             warnings.showwarning = _show_warning

@@ -151,7 +151,9 @@ def test_unknown_inputs():
         load_hull("barge:L=20,B=1e-300,T=2,D=4")
     with pytest.raises(InputError, match=r"T = 1e\+09 m is out of proportion"):
         load_hull("barge:L=1e-3,B=1e-3,T=1e9,D=2e9")
-    assert load_hull("barge:L=1e4,B=0.5,T=0.1").lpp == 1e4  # a long thin barge is fine
+    with pytest.raises(InputError, match=r"D \(default 2 T\) = 1\.4e\+06 m is out of proportion"):
+        load_hull("barge:L=1,B=1,T=7e5")  # the default depth is named as such
+    assert load_hull("barge:L=300,B=0.01,T=0.005").lpp == 300.0  # a long thin barge is fine
 
 
 def test_hull_toml_reading_and_errors(tmp_path):

@@ -103,18 +103,19 @@ def barge_hull(L: float, B: float, T: float, D: float | None = None, n_stations:
     The AP and FP are at the ends (Lpp = L); both ends are vertical transoms.
     """
     spec = f"barge:L={L:g},B={B:g},T={T:g}" + ("" if D is None else f",D={D:g}")
+    d_name = "D (default 2 T)" if D is None else "D"
     D = 2.0 * T if D is None else D
     for name, value in (("L", L), ("B", B), ("T", T), ("D", D)):
         if not (np.isfinite(value) and value > 0):
             raise InputError(f"{shown(spec)}: {name} must be a positive number, got {value:g}")
     if D <= T:
         raise InputError(f"{shown(spec)}: depth D = {D:g} m must exceed the draught T = {T:g} m")
-    for name, value in (("B", B), ("T", T), ("D", D)):
+    for name, value in (("B", B), ("T", T), (d_name, D)):
         # beyond, the sections are degenerate at the geometry's own tolerances (a B of 1e-300 m was
         # refused later as a "zero area" of station 0, naming nothing of the generator)
         if not BARGE_PROPORTION <= value / L <= 1.0 / BARGE_PROPORTION:
             raise InputError(f"{shown(spec)}: {name} = {value:g} m is out of proportion with L = {L:g} m "
-                             f"(need {BARGE_PROPORTION:g} L <= {name} <= {1.0 / BARGE_PROPORTION:g} L)")
+                             f"(need {BARGE_PROPORTION:g} L <= {name[0]} <= {1.0 / BARGE_PROPORTION:g} L)")
     y = np.array([0.0, 0.5 * B, 0.5 * B])
     z = np.array([0.0, 0.0, D])
     stations = [StationContour(float(x), y, z, f"station {i}")
