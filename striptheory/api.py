@@ -142,14 +142,17 @@ def check_speeds(speed) -> np.ndarray:
 
 
 def _as_loading(hull, loading) -> tuple[Loading, RollDampingOptions | None]:
+    # errors name where the loading comes from: the hull's file (its default [loading]) or the hull
+    where = getattr(hull, "name", "hull")
     if loading is None:
         loading = default_loading_of(hull)
+        where = getattr(hull, "origin", None) or where
     if isinstance(loading, Loading):
         return loading, None
     if isinstance(loading, dict):
         data = dict(loading)
         roll = data.pop("roll_damping", None)
-        src = f"{getattr(hull, 'name', 'hull')}: [loading]"
+        src = f"{where}: [loading]"
         return Loading.from_dict(data, source=src), (roll_damping_options(roll) if roll else None)
     raise InputError(f"loading must be a Loading or a dict, got {type(loading).__name__}")
 

@@ -237,6 +237,23 @@ def check_dataset(ds, where: str, *, required: Iterable[str] = (), optional: Ite
         msg = nonfinite_location(da)
         if msg is not None:
             raise InputError(f"{where}: {name} has {msg}")
+        _check_magnitude(da, where, name)
+
+
+#: largest and smallest (nonzero) magnitude of a dataset variable that consumers accept: beyond, the
+#: fits and products over the values overflow or underflow (a radiation table scaled by 1e300 made the
+#: state-space fit's eigensolver fail; one scaled by 1e-300 printed an "inf %" error)
+MAGNITUDE_RANGE = (1e-100, 1e100)
+
+
+def _check_magnitude(da, where: str, name: str) -> None:
+    vals = np.abs(np.asarray(da.values))
+    top = float(vals.max(initial=0.0))
+    lo, hi = MAGNITUDE_RANGE
+    if top > hi or 0.0 < top < lo:
+        raise InputError(f"{where}: {name} has values of magnitude {top:.3g} (its largest), outside "
+                         f"{lo:g}..{hi:g}: not physical data in SI units (the computations with it would "
+                         "overflow or underflow)")
 
 
 #: attribute by which a data variable declares what its non-finite values mean (e.g. "inf: the

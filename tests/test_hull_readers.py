@@ -177,6 +177,15 @@ def test_hull_toml_reading_and_errors(tmp_path):
                                         'cog = [5, 0, 1]\nradii_of_gyration = [1, 2, 2]\n')
     with pytest.raises(InputError, match=r"\[loading\] mass must be a positive number"):
         load_hull(tmp_path)
+    # a default [loading] the hull cannot carry: the error names the hull's file, not only its name
+    # (found by benchmarks/fuzz_campaign.py with a mutated name)
+    (tmp_path / "hull.toml").write_text('[hull]\nname = "Series -1"\ngeometry = "barge:L=10,B=2,T=1"\n'
+                                        '[loading]\nmass = "displacement"\ncog = [5, 1e5, 1]\n'
+                                        'radii_of_gyration = [1, 2, 2]\n')
+    from striptheory.api import compute_rao
+
+    with pytest.raises(InputError, match=r"hull\.toml: \[loading\]: cog y = 100000 m is outside the hull"):
+        compute_rao(load_hull(tmp_path), None, omega=[1.0], wave_direction=[np.pi], forward_speed=[0.0])
     (tmp_path / "hull.toml").write_text('[hull]\ngeometry = "missing.csv"\n')
     with pytest.raises(InputError, match="geometry file 'missing.csv' not found"):
         load_hull(tmp_path)

@@ -122,6 +122,34 @@ def test_radiation_file_without_damping(result, tmp_path, capsys):
     assert_cli_error(capsys, rc, out, str(rad), "radiation_damping")
 
 
+def test_irregular_waves_on_a_one_frequency_dataset_name_the_file(result, tmp_path, capsys):
+    # found by benchmarks/fuzz_campaign.py: the error named omega_max and omega_min, not the file
+    one = _modified(result, tmp_path, lambda ds: ds.isel(omega=[1]), "one.nc")
+    out = tmp_path / "ts.nc"
+    rc = cli.main(["simulate", str(one), *SHORT, "--wave", "jonswap", "-o", str(out)])
+    assert_cli_error(capsys, rc, out, str(one), "one wave frequency only")
+
+
+@pytest.mark.parametrize("scale", [1e300, 1e-300])
+def test_a_dataset_scaled_out_of_all_proportion_is_refused(result, tmp_path, capsys, scale):
+    # found by benchmarks/fuzz_campaign.py: an export of radiation data scaled by 1e300 failed in the
+    # state-space fit's eigensolver (a traceback), one scaled by 1e-300 printed "inf %" with exit 0
+    def scaled(ds):
+        ds = ds.copy(deep=True)
+        ds["added_mass"] = ds["added_mass"] * scale
+        return ds
+
+    bad = _modified(result, tmp_path, scaled, "scaled.nc")
+    out = tmp_path / "ts.nc"
+    rc = cli.main(["simulate", str(bad), *SHORT, "-o", str(out)])
+    assert_cli_error(capsys, rc, out, str(bad), "added_mass", "magnitude")
+    one = tmp_path / "one.nc"
+    write_netcdf(read_netcdf(result).isel(forward_speed=[0]), one)
+    rc = cli.main(["export", str(one), "--radiation-file", str(bad), "--format", "bemio", "-o",
+                   str(tmp_path / "x.h5")])
+    assert_cli_error(capsys, rc, tmp_path / "x.h5", str(bad), "added_mass", "magnitude")
+
+
 @pytest.fixture
 def no_heavy_work(monkeypatch):
     import striptheory.api as api

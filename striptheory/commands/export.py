@@ -185,9 +185,13 @@ def _export(args: argparse.Namespace, ds, rad) -> int:
     am = src["added_mass"].transpose("omega", "influenced_dof", "radiating_dof").values
     ainf = k["added_mass_inf"].transpose("influenced_dof", "radiating_dof").values
     binf = k["radiation_damping_inf"].transpose("influenced_dof", "radiating_dof").values
-    fit = fit_radiation_statespace(
-        src["omega"].values, am, rd, ainf, binf, tol=args.ss_tol, max_order=args.ss_max_order
-    )
+    try:
+        fit = fit_radiation_statespace(
+            src["omega"].values, am, rd, ainf, binf, tol=args.ss_tol, max_order=args.ss_max_order
+        )
+    except np.linalg.LinAlgError as exc:
+        raise InputError(f"the radiation state-space fit failed ({exc}); nothing exported") from None
+    _check_fit_finite(k, fit)
     worst = float(k["ogilvie_relative_error"].max())
     print(
         f"IRF: {len(time)} samples to {time[-1]:.1f} s; Ogilvie consistency (max relative error) {worst:.3g}"
@@ -224,6 +228,20 @@ def _export(args: argparse.Namespace, ds, rad) -> int:
         write_netcdf(out, Path(args.output))
     print(f"written {args.output}")
     return 0
+
+
+def _check_fit_finite(kernel, fit) -> None:
+    """InputError unless the exported kernel (IRF, A(inf), consistency errors) and the state-space
+    matrices are finite: nothing non-finite is printed or written."""
+    import numpy as np
+
+    for name, da in kernel.data_vars.items():
+        vals = np.asarray(da.values)
+        if np.issubdtype(vals.dtype, np.number) and not np.all(np.isfinite(vals)):
+            raise InputError(f"the radiation kernel fit gave non-finite values ({name}); nothing exported")
+    for name in ("A", "B", "C", "D"):
+        if not np.all(np.isfinite(np.asarray(getattr(fit, name)))):
+            raise InputError("the radiation state-space fit gave non-finite matrices; nothing exported")
 
 
 #: names once imported at module level, still reachable as attributes (imported on first access)

@@ -382,6 +382,9 @@ def run(args: argparse.Namespace) -> int:
         omega_ref = 2 * np.pi / args.period
         waves = seastate.regular_wave(args.amplitude, omega_ref, beta)
     else:
+        if not w_hi > w_lo:
+            raise InputError(f"{args.result}: the excitation is given at one wave frequency only "
+                             f"({w_lo:g} rad/s); irregular waves need a band of frequencies")
         omega_ref = 2 * np.pi / args.tp
         if args.wave == "jonswap":
             spec = lambda w: seastate.jonswap(w, args.hs, args.tp, args.gamma)  # noqa: E731
