@@ -4,7 +4,8 @@ The suite's campaign (tests/test_fuzz_inputs.py) builds malformed inputs with hy
 This script uses another generator: random byte and field mutations of the valid files in ``hulls/``
 (hull.toml, loading TOML, offsets and section CSVs, the STL mesh), of a small OBJ mesh, of generator
 strings, of small RAO / radiation / time-series netCDF files (dropped, renamed, NaN-filled, scaled,
-duplicated, string-typed variables and coordinates) and of command-line option values. Each case runs
+duplicated, string-typed variables and coordinates; read by plot, export, simulate, loads and
+seakeeping) and of command-line option values. Each case runs
 ``striptheory.cli.main`` in-process and is classed as
 
 - ``ok``: exit 0, no NaN/inf printed or written;
@@ -278,7 +279,7 @@ def case_netcdf(rng, seeds, case_dir: Path):
     if kind == "ts":
         argv = ["plot", str(path), "-o", str(out) + ".png"]
     else:
-        cmd = rng.choice(["plot", "export", "simulate"])
+        cmd = rng.choice(["plot", "export", "simulate", "loads", "seakeeping"])
         if kind == "rad" and cmd != "plot":
             cmd = "export"
             argv = ["export", str(seeds["rao"]), "--radiation-file", str(path), "--format",
@@ -289,6 +290,10 @@ def case_netcdf(rng, seeds, case_dir: Path):
         elif cmd == "export":
             argv = ["export", str(path), "--format", rng.choice(["wamit", "bemio", "netcdf"]),
                     "--irf-duration", "10", "--irf-dt", "0.1", "-o", str(out) + ".nc"]
+        elif cmd == "loads":
+            argv = ["loads", str(path), "--cuts", "5", "-o", str(out) + ".nc"]
+        elif cmd == "seakeeping":
+            argv = ["seakeeping", str(path), "--hs", "2", "--tp", "8", "-o", str(out) + ".nc"]
         else:
             argv = ["simulate", str(path), "--wave", rng.choice(["regular", "jonswap"]), "--duration", "10",
                     "--dt", "0.1", "--components", "20", "-o", str(out) + ".nc"]
@@ -350,6 +355,8 @@ def _output_has_nan(paths) -> bool:
             try:
                 with xr.open_dataset(p) as ds:
                     for v in ds.data_vars:
+                        if "nonfinite_meaning" in ds[v].attrs:  # the file says what they mean
+                            continue                              # (validators.NONFINITE_MEANING)
                         vals = np.asarray(ds[v].values)
                         if np.issubdtype(vals.dtype, np.number) and not np.all(np.isfinite(vals)):
                             return True

@@ -91,3 +91,37 @@ def test_loads_command_hull_not_found_hints_at_hull_option(tmp_path, capsys, mon
     out = elsewhere / "h.nc"
     rc = cli.main(["loads", str(rao), "-o", str(out)])
     assert_cli_error(capsys, rc, out, "--hull")
+
+
+def _changed(rao, tmp_path, change):
+    from striptheory.dataset import write_netcdf
+
+    ds = read_netcdf(rao)
+    change(ds)
+    path = tmp_path / "bad.nc"
+    write_netcdf(ds, path, allow_nonfinite=True)
+    return path
+
+
+@pytest.mark.parametrize("label, change, fields", [
+    # found by benchmarks/fuzz_campaign.py (loads on mutated RAO files: tracebacks in the loads' products)
+    ("text RAO", lambda ds: ds.__setitem__("RAO", (ds["RAO"].dims, ds["RAO"].values.astype(str))),
+     ["RAO", "non-numeric"]),
+    ("text omega_effective", lambda ds: ds.__setitem__(
+        "omega_effective", (ds["omega_effective"].dims, ds["omega_effective"].values.astype(str))),
+     ["omega_effective", "non-numeric"]),
+    ("NaN added mass", lambda ds: ds["added_mass"].values.__setitem__((0, 0, 0, 2, 2), np.nan),
+     ["added_mass", "NaN"]),
+    ("no radiation damping", lambda ds: ds.__delitem__("radiation_damping"), ["radiation_damping"]),
+    ("attribute draught", lambda ds: ds.attrs.__setitem__("draught", -1.0), ["'draught'", "positive"]),
+    ("attribute inertia", lambda ds: ds.attrs.__setitem__("inertia_about_cog", [1.0, 2.0]),
+     ["'inertia_about_cog'", "9 finite"]),
+    ("attribute section_omega", lambda ds: ds.attrs.__setitem__("section_omega", "x"), ["'section_omega'"]),
+    ("water depth", lambda ds: ds.__setitem__("water_depth", ((), -3.0)), ["water_depth", "positive"]),
+])
+def test_loads_command_refuses_a_damaged_rao_file(rao, tmp_path, capsys, label, change, fields):
+    bad = _changed(rao, tmp_path, change)
+    out = tmp_path / "l.nc"
+    rc = cli.main(["loads", str(bad), "--hull", str(ROOT / "hulls" / "wigley_III"), "--cuts", "5",
+                   "-o", str(out)])
+    assert_cli_error(capsys, rc, out, str(bad), *fields)

@@ -130,6 +130,19 @@ def test_irregular_waves_on_a_one_frequency_dataset_name_the_file(result, tmp_pa
     assert_cli_error(capsys, rc, out, str(one), "one wave frequency only")
 
 
+def test_a_text_roll_damping_variable_is_refused(result, tmp_path, capsys):
+    # found by benchmarks/fuzz_campaign.py: --roll-damping dataset read it unchecked (a traceback)
+    assert "roll_damping_viscous" in read_netcdf(result)
+    def as_text(ds):
+        da = ds["roll_damping_viscous"]
+        return ds.assign(roll_damping_viscous=(da.dims, da.values.astype(str)))
+
+    bad = _modified(result, tmp_path, as_text)
+    out = tmp_path / "ts.nc"
+    rc = cli.main(["simulate", str(bad), *SHORT, "-o", str(out)])
+    assert_cli_error(capsys, rc, out, str(bad), "roll_damping_viscous", "non-numeric")
+
+
 @pytest.mark.parametrize("scale", [1e300, 1e-300])
 def test_a_dataset_scaled_out_of_all_proportion_is_refused(result, tmp_path, capsys, scale):
     # found by benchmarks/fuzz_campaign.py: an export of radiation data scaled by 1e300 failed in the

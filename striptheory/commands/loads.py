@@ -53,6 +53,49 @@ def _cuts(text: str, x0: float, x1: float):
     return np.asarray(parse_values(t, "cuts"), dtype=float)
 
 
+#: the variables of an RAO file that the loads read (numeric, finite, six DOFs): required, optional
+LOADS_VARIABLES = (("RAO", "encounter_omega", "omega_effective", "added_mass", "radiation_damping", "g"),
+                   ("roll_damping_viscous",))
+#: its attributes that the loads read: name -> (number of values, must be > 0)
+LOADS_ATTRIBUTES = {"draught": (1, True), "mass": (1, True), "inertia_about_cog": (9, False),
+                    "section_omega": (None, True)}
+
+
+def check_loads_dataset(ds, path) -> None:
+    """InputError (one line naming ``path`` and the variable or attribute) unless the RAO dataset has
+    what the loads read, numeric and finite (:data:`LOADS_VARIABLES`, :data:`LOADS_ATTRIBUTES`)."""
+    import math
+
+    import numpy as np
+
+    from striptheory.errors import InputError
+    from striptheory.validators import check_dataset
+
+    required, optional = LOADS_VARIABLES
+    check_dataset(ds, path, required=required, optional=optional, consumer="loads")
+    if "water_depth" in ds:  # inf: deep water
+        try:
+            depth = float(ds["water_depth"])
+        except (TypeError, ValueError):
+            depth = math.nan
+        if not depth > 0:
+            raise InputError(f"{path}: water_depth = {ds['water_depth'].values!r:.60}: need a positive "
+                             "depth [m] (inf: deep water)")
+    for name, (size, positive) in LOADS_ATTRIBUTES.items():
+        if name not in ds.attrs:
+            raise InputError(f"{path}: no attribute {name!r} (not a file of `striptheory rao`)")
+        value = ds.attrs[name]
+        try:
+            v = np.atleast_1d(np.asarray(value, dtype=float)).ravel()
+        except (TypeError, ValueError):
+            v = None
+        if (v is None or v.size == 0 or (size is not None and v.size != size) or not np.all(np.isfinite(v))
+                or (positive and not np.all(v > 0))):
+            need = f"{size} finite" if size else "finite"
+            raise InputError(f"{path}: attribute {name!r} = {value!r:.80}: need {need}"
+                             f"{' positive' if positive else ''} number{'s' if size != 1 else ''}")
+
+
 def run(args: argparse.Namespace) -> int:
     import numpy as np
 
@@ -69,6 +112,7 @@ def run(args: argparse.Namespace) -> int:
     for name in ("RAO", "encounter_omega", "omega_effective", "added_mass"):
         if name not in ds:
             raise InputError(f"{rao}: no {name!r} variable (not a file of `striptheory rao`)")
+    check_loads_dataset(ds, rao)
     command = str(ds.attrs.get("rao_command", ds.attrs.get("command", "")))   # a loads file keeps it
     spec = args.hull or (command[len("striptheory rao "):] if command.startswith("striptheory rao ") else "")
     if not spec:

@@ -360,7 +360,7 @@ def run(args: argparse.Namespace) -> int:
     radiation_vars = ("added_mass", "radiation_damping", "added_mass_inf")
     check_dataset(ds, args.result, required=("inertia_matrix", "hydrostatic_stiffness", "excitation_force",
                                              *(() if args.radiation_file else radiation_vars)),
-                  optional=radiation_vars, consumer="simulate")
+                  optional=(*radiation_vars, "roll_damping_viscous"), consumer="simulate")
     rad = _read_radiation(args.radiation_file) if args.radiation_file else None
     if rad is not None:
         _check_dofs(rad, args.radiation_file)
