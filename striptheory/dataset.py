@@ -213,7 +213,22 @@ def read_netcdf(path: str | os.PathLike) -> xr.Dataset:
     for name in POINT_ATTRIBUTES:
         if name in ds.attrs:
             ds.attrs[name] = point_attribute(ds.attrs[name], f"{path}: attribute {name!r}")
+    if "forward_speed" in ds.attrs:  # a radiation dataset's speed (capytaine_layout, the exporters)
+        ds.attrs["forward_speed"] = speed_attribute(ds.attrs["forward_speed"], f"{path}: attribute "
+                                                    "'forward_speed'")
     return ds
+
+
+def speed_attribute(value, where: str) -> float:
+    """A forward-speed attribute as a float [m/s]; InputError naming ``where`` unless it is one finite
+    number >= 0."""
+    try:
+        v = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        v = None
+    if v is None or v.size != 1 or not np.isfinite(v).all() or float(v.ravel()[0]) < 0:
+        raise InputError(f"{where} = {value!r:.60}: need one finite speed >= 0 [m/s]")
+    return float(v.ravel()[0])
 
 
 #: dataset attributes that are points (x, y, z) [m]: read back as three finite floats

@@ -85,6 +85,7 @@ CASES = [
     ("cog-2-bemio", _attr("cog", [1.0, 2.0]), "bemio", ["attribute 'cog'", "three finite numbers"]),
     ("ref-nan-netcdf", _attr("reference_point", [np.nan, 0.0, 0.0]), "netcdf", ["'reference_point'"]),
     ("cob-text-wamit", _attr("centre_of_buoyancy", "x"), "wamit", ["'centre_of_buoyancy'"]),
+    ("speed-text-netcdf", _attr("forward_speed", "x"), "netcdf", ["'forward_speed'", "speed"]),
 ]
 
 
