@@ -117,6 +117,9 @@ def _changed(rao, tmp_path, change):
     ("attribute inertia", lambda ds: ds.attrs.__setitem__("inertia_about_cog", [1.0, 2.0]),
      ["'inertia_about_cog'", "9 finite"]),
     ("attribute section_omega", lambda ds: ds.attrs.__setitem__("section_omega", "x"), ["'section_omega'"]),
+    ("section_omega overflow",
+     lambda ds: ds.attrs.__setitem__("section_omega", ds.attrs["section_omega"] * 1e300),
+     ["'section_omega'", "up to 10000"]),
     ("water depth", lambda ds: ds.__setitem__("water_depth", ((), -3.0)), ["water_depth", "positive"]),
 ])
 def test_loads_command_refuses_a_damaged_rao_file(rao, tmp_path, capsys, label, change, fields):

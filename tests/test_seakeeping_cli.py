@@ -112,6 +112,21 @@ def test_bad_points_file(rao_nc, tmp_path, capsys):
     assert_cli_error(capsys, rc, out, "p.toml", "'z'")
 
 
+@pytest.mark.parametrize("lpp", [None, "x", -1.0])
+def test_default_points_without_a_usable_lpp_name_the_file(rao_nc, tmp_path, capsys, lpp):
+    # found by benchmarks/fuzz_campaign.py: the error named no file (and a text lpp was a traceback)
+    ds = read_netcdf(rao_nc)
+    if lpp is None:
+        del ds.attrs["lpp"]
+    else:
+        ds.attrs["lpp"] = lpp
+    bad = tmp_path / "bad.nc"
+    write_netcdf(ds, bad)
+    out = tmp_path / "o.nc"
+    rc = main(["seakeeping", str(bad), "--hs", "2", "--tp", "8", "-o", str(out)])
+    assert_cli_error(capsys, rc, out, str(bad), "lpp", "--points")
+
+
 def test_output_onto_the_rao_file_is_refused(rao_nc, capsys):
     before = rao_nc.read_bytes()
     rc = main(["seakeeping", str(rao_nc), "--hs", "2", "--tp", "8", "-o", str(rao_nc)])

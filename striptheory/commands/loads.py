@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 from pathlib import Path
 
 NAME = "loads"
@@ -56,16 +57,15 @@ def _cuts(text: str, x0: float, x1: float):
 #: the variables of an RAO file that the loads read (numeric, finite, six DOFs): required, optional
 LOADS_VARIABLES = (("RAO", "encounter_omega", "omega_effective", "added_mass", "radiation_damping", "g"),
                    ("roll_damping_viscous",))
-#: its attributes that the loads read: name -> (number of values, must be > 0)
-LOADS_ATTRIBUTES = {"draught": (1, True), "mass": (1, True), "inertia_about_cog": (9, False),
-                    "section_omega": (None, True)}
+#: its attributes that the loads read: name -> (number of values, must be > 0, largest value)
+LOADS_ATTRIBUTES = {"draught": (1, True, math.inf), "mass": (1, True, math.inf),
+                    "inertia_about_cog": (9, False, math.inf),
+                    "section_omega": (None, True, 1e4)}  # rad/s: compute_rao's ENCOUNTER_MAX
 
 
 def check_loads_dataset(ds, path) -> None:
     """InputError (one line naming ``path`` and the variable or attribute) unless the RAO dataset has
     what the loads read, numeric and finite (:data:`LOADS_VARIABLES`, :data:`LOADS_ATTRIBUTES`)."""
-    import math
-
     import numpy as np
 
     from striptheory.errors import InputError
@@ -81,7 +81,7 @@ def check_loads_dataset(ds, path) -> None:
         if not depth > 0:
             raise InputError(f"{path}: water_depth = {ds['water_depth'].values!r:.60}: need a positive "
                              "depth [m] (inf: deep water)")
-    for name, (size, positive) in LOADS_ATTRIBUTES.items():
+    for name, (size, positive, top) in LOADS_ATTRIBUTES.items():
         if name not in ds.attrs:
             raise InputError(f"{path}: no attribute {name!r} (not a file of `striptheory rao`)")
         value = ds.attrs[name]
@@ -90,10 +90,11 @@ def check_loads_dataset(ds, path) -> None:
         except (TypeError, ValueError):
             v = None
         if (v is None or v.size == 0 or (size is not None and v.size != size) or not np.all(np.isfinite(v))
-                or (positive and not np.all(v > 0))):
+                or (positive and not np.all(v > 0)) or not np.all(v <= top)):
             need = f"{size} finite" if size else "finite"
+            upto = f" up to {top:g}" if math.isfinite(top) else ""
             raise InputError(f"{path}: attribute {name!r} = {value!r:.80}: need {need}"
-                             f"{' positive' if positive else ''} number{'s' if size != 1 else ''}")
+                             f"{' positive' if positive else ''} number{'s' if size != 1 else ''}{upto}")
 
 
 def run(args: argparse.Namespace) -> int:

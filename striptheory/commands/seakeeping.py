@@ -142,6 +142,17 @@ def _check_directions(ds, path, args: argparse.Namespace, directions) -> None:
                      "--directions from that list with long-crested seas)")
 
 
+def _length_attribute(ds, name: str) -> float:
+    """The dataset attribute ``name`` as a float, NaN where it is absent or not one finite number."""
+    import numpy as np
+
+    try:
+        v = np.asarray(ds.attrs[name], dtype=float)
+    except (KeyError, TypeError, ValueError):
+        return float("nan")
+    return float(v.ravel()[0]) if v.size == 1 and np.isfinite(v).all() else float("nan")
+
+
 def run(args: argparse.Namespace) -> int:
     import math
     import sys
@@ -195,11 +206,15 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"{path}: file not found")
     ds = read_netcdf(path)
     _check_directions(ds, path, args, directions)
-    lpp = float(ds.attrs.get("lpp", float("nan")))
+    lpp, draught = _length_attribute(ds, "lpp"), _length_attribute(ds, "draught")
     if args.points:
         points = pts.read_points(args.points)
     else:
-        points = pts.default_points(lpp, float(ds.attrs.get("draught", float("nan"))), args.freeboard)
+        if not (lpp > 0 and draught > 0):
+            got = f"lpp {ds.attrs.get('lpp')!r:.30}, draught {ds.attrs.get('draught')!r:.30}"
+            raise InputError(f"{path}: no positive lpp and draught attributes ({got}) for the default "
+                             "points: give the points with --points")
+        points = pts.default_points(lpp, draught, args.freeboard)
     if args.freeboard is not None and args.points:
         raise InputError("--freeboard sets the default FP_deck point; with --points give the point's z")
     if args.criteria and not args.scatter:
