@@ -457,10 +457,11 @@ def rao_dataset():
     return ana.rao_dataset(np.linspace(0.2, 2.0, 6), np.radians([180.0]))
 
 
-@pytest.mark.parametrize("option", [["--seed", "-1"], ["--hs", "1e300"], ["--hs", "1e-300"]])
+@pytest.mark.parametrize("option", [["--seed", "-1"], ["--hs", "1e300"], ["--hs", "1e-300"],
+                                    ["--tp", "1e-300"], ["--tp", "1e300"]])
 def test_simulate_refuses_seed_and_hs_that_crashed(tmp_path, capsys, rao_dataset, option):
     """Found by benchmarks/fuzz_campaign.py: numpy's ValueError for a negative seed, OverflowError and
-    ZeroDivisionError in the spectrum for extreme Hs."""
+    ZeroDivisionError in the spectrum for extreme Hs, an OverflowError for --tp 1e-300 (seed 11)."""
     from cli import main
     from striptheory.dataset import write_netcdf
 

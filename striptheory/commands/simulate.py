@@ -119,6 +119,9 @@ _POSITIVE = ("amplitude", "period", "hs", "tp", "gamma", "duration", "dt")
 
 #: significant wave heights accepted [m] (the spectrum's moments under- or overflow beyond)
 HS_RANGE = (1e-6, 100.0)
+#: wave periods accepted for --tp and --period [s] (beyond, omega^2 of the spectrum's peak overflows:
+#: --tp 1e-300 was an OverflowError; found by benchmarks/fuzz_campaign.py)
+PERIOD_RANGE = (1e-3, 1e4)
 
 
 #: options of each kind of wave and their defaults; an option of the other kind is refused
@@ -162,6 +165,11 @@ def _check_options(args: argparse.Namespace) -> None:
         raise InputError(f"--seed must be >= 0, got {args.seed}")
     if args.hs is not None and not HS_RANGE[0] <= args.hs <= HS_RANGE[1]:  # beyond: under/overflow
         raise InputError(f"--hs must lie in [{HS_RANGE[0]:g}, {HS_RANGE[1]:g}] m, got {args.hs!r}")
+    for opt in ("tp", "period"):
+        value = getattr(args, opt, None)
+        if value is not None and not PERIOD_RANGE[0] <= value <= PERIOD_RANGE[1]:
+            lo, hi = PERIOD_RANGE
+            raise InputError(f"--{opt} must lie in [{lo:g}, {hi:g}] s, got {value!r}")
     require_speed(args.speed)
     if args.dt > args.duration:
         raise InputError(f"--dt ({args.dt:g} s) must not exceed --duration ({args.duration:g} s)")
