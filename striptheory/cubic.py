@@ -100,6 +100,13 @@ def _pchip_end(h0, h1, d0, d1):
     return np.where((np.sign(d0) != np.sign(d1)) & (np.abs(m) > 3.0 * np.abs(d0)), 3.0 * d0, m)
 
 
+def _basis(u, h):
+    """The four cubic Hermite basis functions at ``u`` on an interval of length ``h``, the weights of
+    ``y_k, y_k+1, m_k, m_k+1`` in ``p(t)`` (module docstring)."""
+    return ((1.0 - u) ** 2 * (1.0 + 2.0 * u), u**2 * (3.0 - 2.0 * u), h * u * (1.0 - u) ** 2,
+            -h * u**2 * (1.0 - u))
+
+
 def _intervals(x: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Interval index k of each ``t`` (the end intervals continued outside), its length and u."""
     k = np.clip(np.searchsorted(x, t, side="right") - 1, 0, x.size - 2)
@@ -114,10 +121,10 @@ def hermite_matrix(x, at, slopes: np.ndarray) -> np.ndarray:
     t = np.asarray(at, dtype=float).ravel()
     k, h, u = _intervals(x, t)
     rows = np.arange(t.size)
-    out = ((h * u * (1.0 - u) ** 2)[:, None] * slopes[k]
-           - (h * u**2 * (1.0 - u))[:, None] * slopes[k + 1])
-    out[rows, k] += (1.0 - u) ** 2 * (1.0 + 2.0 * u)
-    out[rows, k + 1] += u**2 * (3.0 - 2.0 * u)
+    b0, b1, c0, c1 = _basis(u, h)
+    out = c0[:, None] * slopes[k] + c1[:, None] * slopes[k + 1]
+    out[rows, k] += b0
+    out[rows, k + 1] += b1
     return out
 
 
@@ -145,8 +152,8 @@ class CubicHermite:
         k, h, u = _intervals(self.x, t.ravel())
         y0, y1, m0, m1 = self.y[k], self.y[k + 1], self.m[k], self.m[k + 1]
         if nu == 0:
-            v = (y0 * (1.0 - u) ** 2 * (1.0 + 2.0 * u) + y1 * u**2 * (3.0 - 2.0 * u)
-                 + h * (m0 * u * (1.0 - u) ** 2 - m1 * u**2 * (1.0 - u)))
+            b0, b1, c0, c1 = _basis(u, h)
+            v = y0 * b0 + y1 * b1 + m0 * c0 + m1 * c1
         elif nu == 1:
             v = (6.0 * u * (1.0 - u) * (y1 - y0) / h + m0 * (1.0 - u) * (1.0 - 3.0 * u)
                  + m1 * u * (3.0 * u - 2.0))
@@ -179,6 +186,5 @@ def pchip_at(x, y, at) -> np.ndarray:
     m = pchip_slopes(x, y)
     k, h, u = _intervals(x, np.asarray(at, dtype=float).ravel())
     sh = (-1,) + (1,) * (y.ndim - 1)
-    h, u = h.reshape(sh), u.reshape(sh)
-    return (y[k] * (1.0 - u) ** 2 * (1.0 + 2.0 * u) + y[k + 1] * u**2 * (3.0 - 2.0 * u)
-            + h * (m[k] * u * (1.0 - u) ** 2 - m[k + 1] * u**2 * (1.0 - u)))
+    b0, b1, c0, c1 = _basis(u.reshape(sh), h.reshape(sh))
+    return y[k] * b0 + y[k + 1] * b1 + m[k] * c0 + m[k + 1] * c1

@@ -32,7 +32,7 @@ import xarray as xr
 
 from striptheory.errors import InputError
 
-EULER_GAMMA = 0.5772156649015329
+EULER_GAMMA = np.euler_gamma  # (numpy's constant)
 
 __all__ = ["expected_maximum", "moments", "most_probable_extreme", "statistics_from_moments",
            "transfer_moments", "trapezoid_weights", "direction_average"]

@@ -30,7 +30,7 @@ import math
 import numpy as np
 from numba import njit
 
-EULER_GAMMA = 0.5772156649015329
+EULER_GAMMA = np.euler_gamma  # (numpy's constant)
 TWO_PI = 2.0 * math.pi
 
 

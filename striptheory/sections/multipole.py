@@ -36,7 +36,7 @@ from numba import njit
 
 from striptheory.sections.green import expe1_fast
 
-EULER_GAMMA = 0.57721566490153286061
+EULER_GAMMA = np.euler_gamma  # (numpy's constant)
 
 
 @njit(cache=True)

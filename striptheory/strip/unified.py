@@ -62,7 +62,7 @@ import numpy as np
 from striptheory.errors import InputError
 from striptheory.strip.model import StripModel
 
-EULER_GAMMA = 0.5772156649015329
+EULER_GAMMA = np.euler_gamma  # (numpy's constant)
 
 #: Gauss-Legendre points per station interval for the regular part of the kernel
 GAUSS_POINTS = 8
