@@ -36,7 +36,7 @@ from striptheory.errors import InputError
 from striptheory.sections.base import SectionContour, SectionHydrodynamics
 from striptheory.sections.frank_fast import frank_fast_frequencies, frank_fast_setup, lid_weight, rankine_hull
 from striptheory.sections.green import expe1_table, wave_panel, wave_vertex_values
-from striptheory.sections.panels import HalfPanels, panel_contour
+from striptheory.sections.panels import HalfPanels, keel_cosine_weight, panel_contour
 
 IRREGULAR_OPTIONS: tuple[str, ...] = ("auto", "lid", "none")
 #: With ``irregular="auto"`` the lid is used from LID_SAFETY times the lower bound of the first
@@ -389,10 +389,11 @@ MIN_LID_PANELS = 4
 
 
 def _panels(
-    contour: SectionContour, n_panels: int, spacing: str, n_lid: int | None, k_max: float
+    contour: SectionContour, n_panels: int, spacing: str, n_lid: int | None, k_max: float,
+    keel_weight: float | None = None,
 ) -> HalfPanels:
     """Panels with the default lid ``clip(ceil(3 b K_max / pi), MIN_LID_PANELS, b / hull panel length)``."""
-    panels = panel_contour(contour, n_panels, spacing=spacing, n_lid=n_lid)
+    panels = panel_contour(contour, n_panels, spacing=spacing, n_lid=n_lid, keel_weight=keel_weight)
     if n_lid is None:
         b = float(panels.lid_y[-1])
         n_wave = max(MIN_LID_PANELS, math.ceil(3.0 * b * k_max / math.pi))
@@ -413,13 +414,15 @@ def _lid_from(contour: SectionContour, irregular: str) -> tuple[float, float]:
 
 
 def _prepare(contour: SectionContour, omega, rho: float, g: float, n_panels: int, spacing: str,
-             irregular: str, n_lid: int | None, curvature_correction: bool, kernel: str):
-    """Checked options and the panelled half-section shared by the radiation and diffraction solves.
+             irregular: str, n_lid: int | None, curvature_correction: bool, kernel: str,
+             keel_weight: float | None = None):
+    """Checked options and the panelled half-section shared by the radiation and diffraction solves
+    (``keel_weight``: :func:`~striptheory.sections.panels.panel_contour`'s, finite depth).
 
     Returns ``(omega, K = omega^2 / g, panels, port normals, curvature term)``.
     """
     om, kk = _checked(contour, omega, rho, g, irregular, kernel)
-    panels = _panels(contour, n_panels, spacing, n_lid, float(kk.max()))
+    panels = _panels(contour, n_panels, spacing, n_lid, float(kk.max()), keel_weight)
     curv = panels.curvature_term() if curvature_correction else np.zeros(panels.n)
     return om, kk, panels, _port_normals(panels), curv
 
@@ -440,12 +443,14 @@ def _checked(contour: SectionContour, omega, rho: float, g: float, irregular: st
     return om, kk
 
 
-#: default panels on the full contour: the smallest round number that keeps every added-mass and
+#: default panels on the full contour, with the default spacing (``"curvature"``, the keel end of a
+#: smooth section less clustered than the waterline, panels.KEEL_COSINE_WEIGHT): every added-mass and
 #: damping curve (sway, heave, roll, sway-roll) of the semicircle and of Lewis forms with B/T 1-4,
 #: sigma 0.6-0.98 within 0.5 % of its peak against the exact multipole solutions (worst 0.42 %, roll
-#: and sway-roll of B/T 3, sigma 0.98; 60 panels: 0.99 %, 9 of 164 curves above 0.5 %; 80: 0.54 %);
-#: tests/test_sections_frank.py, docs/sections_frank.md
-DEFAULT_PANELS = 90
+#: of B/T 3, sigma 0.98, as with the previous default of 90 panels clustered at both ends), and the
+#: RAOs within 0.5 % of 240 panels (worst 0.37 %, Series 60 roll; benchmarks/bench_rao_panels.py);
+#: tests/test_sections_frank.py, docs/sections_frank.md ("Ninth round")
+DEFAULT_PANELS = 78
 
 
 def solve_frank(
@@ -476,9 +481,9 @@ def solve_frank(
     n_panels
         Panels on the full contour (both sides, even).
     spacing
-        ``"curvature"`` (default: cosine clustering in arc length plus turning angle, so that a tight
-        bilge gets more panels), ``"cosine"`` or ``"arc"`` (see
-        :func:`~striptheory.sections.panels.panel_contour`).
+        ``"curvature"`` (default: clustering in arc length plus turning angle, so that a tight bilge
+        gets more panels, towards the waterline and corners; in finite depth also towards a smooth keel
+        as the keel clearance closes, :func:`~striptheory.sections.panels.keel_cosine_weight`), ``"cosine"`` or ``"arc"`` (see :func:`~striptheory.sections.panels.panel_contour`).
     irregular
         ``"auto"`` (default): lid sources on the interior waterplane, which remove the irregular
         frequencies, at the wave numbers ``K >= lid_wave_number(contour)`` (0.7 x a lower bound of the
@@ -515,6 +520,10 @@ def solve_frank(
         (0: plain method, 1: lid, blended in between).
     """
     deep = isinstance(water_depth, int | float) and math.isinf(water_depth) and water_depth > 0
+    if not deep:
+        from striptheory.finite_depth import check_water_depth
+
+        water_depth = check_water_depth(water_depth, contour.draught, f"{contour.name}: water_depth")
     options = (n_panels, spacing, irregular, n_lid, curvature_correction, kernel)
     reusable = setups is not None and deep and kernel == "fast"  # a set-up to keep or take up
     kept = setups.get(id(contour)) if reusable else None
@@ -526,7 +535,8 @@ def solve_frank(
         kept = None
     if kept is None:
         om, kk, panels, nrm, curv = _prepare(contour, omega, rho, g, n_panels, spacing, irregular, n_lid,
-                                             curvature_correction, kernel)
+                                             curvature_correction, kernel, None if deep
+                                             else keel_cosine_weight(water_depth, contour.draught))
         setup = [] if reusable else None
     else:
         panels, nrm, curv, setup = kept[3:]
@@ -534,10 +544,8 @@ def solve_frank(
     n_w = om.size
     lid_from = _lid_from(contour, irregular)
     if not deep:
-        from striptheory.finite_depth import check_water_depth
         from striptheory.sections.frank_depth import solve_both_depth
 
-        water_depth = check_water_depth(water_depth, contour.draught, f"{contour.name}: water_depth")
         phi_s, phi_a, h_s, h_a, weight, pinf_s, pinf_a = solve_both_depth(
             panels, kk, nrm[:, 1], nrm[:, [0, 2]], lid_from, curv, water_depth, g)
     else:

@@ -4,10 +4,16 @@ The port half-contour (keel on the centre line -> waterline) is cut into straigh
 vertices lie on the given polyline. Corners of the polyline (turn > ``corner_angle``) are kept as
 vertices, and the panels are shared among the pieces between corners in proportion to their arc
 length. Within a piece the vertices are spaced uniformly in arc length (``spacing="arc"``), with
-cosine clustering towards both ends of the piece (``spacing="cosine"``), or with cosine clustering in a
-variable that adds the turning angle to the arc length (``spacing="curvature"``, the Frank default):
-``s + w L_piece / (pi/2) Theta(s)``, Theta the cumulative turning angle, w = ``curvature_weight``. On a
-circular arc this is the cosine spacing; on a tight bilge the panels turn by similar angles.
+cosine clustering towards both ends of the piece (``spacing="cosine"``), or (``spacing="curvature"``,
+the Frank default) in a variable that adds the turning angle to the arc length,
+``s + w L_piece / (pi/2) Theta(s)``, Theta the cumulative turning angle, w = ``curvature_weight``: on a
+tight bilge the panels turn by similar angles. With ``"curvature"`` the piece that starts at a smooth
+keel (the contour meets the centre line at less than ``corner_angle / 2``, so that the keel is no
+corner of the full section) is clustered towards its far end only (:func:`waterline_clustering`):
+the keel of a smooth section is an ordinary point of the full contour, while the waterline (or the
+next corner) is where the flow is singular. Every other piece is cosine-clustered at both ends. In
+finite depth the flow through the gap between the keel and the sea bed wants the keel resolved as
+well: :func:`keel_cosine_weight` raises the two-sided share of the first piece's map as the gap closes.
 
 The full contour (both sides) is the port half and its mirror image in y = 0. Its panel order is:
 starboard panels from the starboard waterline down to the keel, then port panels from the keel up
@@ -16,6 +22,7 @@ to the port waterline.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -123,6 +130,38 @@ def _clean_polyline(contour: SectionContour) -> tuple[np.ndarray, np.ndarray]:
 
 SPACINGS: tuple[str, ...] = ("cosine", "arc", "curvature")
 
+#: Share of the two-sided cosine in :func:`waterline_clustering` (the rest is the one-sided sine) in
+#: deep water. Chosen with the default panel count on the two accuracy measures of issue 19
+#: (docs/sections_frank.md, "Ninth round"): 0.25 favours the Lewis-form curves (worst of 164 0.39 % at
+#: 76 panels) but moves the Series 60 roll RAO by 0.81 % against 240 panels; 0.6 at 78 panels gives
+#: 0.42 % and 0.37 %.
+KEEL_COSINE_WEIGHT = 0.6
+
+
+def cosine_clustering(u: np.ndarray) -> np.ndarray:
+    """Map of [0, 1] onto itself clustered towards both ends: ``(1 - cos(pi u)) / 2``."""
+    return 0.5 * (1.0 - np.cos(np.pi * u))
+
+
+def waterline_clustering(u: np.ndarray, c: float = KEEL_COSINE_WEIGHT) -> np.ndarray:
+    """Map of [0, 1] onto itself clustered towards u = 1: ``c (1 - cos(pi u)) / 2 + (1 - c)
+    sin(pi u / 2)``. Its slope is 0 at u = 1 (as the cosine's) and ``(1 - c) pi / 2`` at u = 0 (0.63
+    with the default c, against 0 for the two-sided cosine, c = 1, and 1 for uniform spacing)."""
+    return c * cosine_clustering(u) + (1.0 - c) * np.sin(0.5 * np.pi * u)
+
+
+def keel_cosine_weight(water_depth: float, draught: float) -> float:
+    """The c of :func:`waterline_clustering` for a section of ``draught`` in ``water_depth``:
+    ``c_deep + (1 - c_deep) exp(-(h - T) / T)``, c_deep = :data:`KEEL_COSINE_WEIGHT`. It tends to the
+    deep-water value as the keel clearance grows (within 1e-4 from h = 10 T: the finite-depth solver
+    keeps its deep-water limit) and to the two-sided cosine as the gap closes (0.84 at h = 1.5 T; with
+    c = 0.25 at that depth the 60-panel roll damping of a Lewis form missed the radiated energy by 3 %,
+    with c = 0.7-1 by 0.2-0.3 %; tests/test_frank_depth.py)."""
+    c = KEEL_COSINE_WEIGHT
+    if not math.isfinite(water_depth):
+        return c
+    return c + (1.0 - c) * math.exp(-max(water_depth - draught, 0.0) / draught)
+
 
 def _turn_weighted_length(s, y, z, corners, weight):
     """Monotone spacing variable ``s + weight * L_piece / (pi / 2) * Theta(s)`` per piece, Theta the
@@ -154,6 +193,7 @@ def panel_contour(
     corner_angle: float = np.radians(30.0),
     n_lid: int | None = None,
     curvature_weight: float = 0.5,
+    keel_weight: float | None = None,
 ) -> HalfPanels:
     """Cut a section contour into straight panels.
 
@@ -173,7 +213,11 @@ def panel_contour(
         Number of lid panels on the port half of the interior waterplane; default: about the
         half-breadth divided by the mean hull panel length (at least 2).
     curvature_weight
-        Weight w of the turning angle for ``spacing="curvature"`` (0 gives ``"cosine"``).
+        Weight w of the turning angle for ``spacing="curvature"``.
+    keel_weight
+        With ``spacing="curvature"``: the two-sided cosine's share c in the first piece's map
+        (:func:`waterline_clustering`; default :data:`KEEL_COSINE_WEIGHT`, deep water; 1 clusters a
+        smooth keel as the other piece ends).
 
     Raises
     ------
@@ -213,11 +257,15 @@ def panel_contour(
         counts[j] -= 1
     # spacing variable: arc length, or arc length plus the turning angle scaled to the piece length
     sv = s if spacing in ("cosine", "arc") else _turn_weighted_length(s, y, z, corners, curvature_weight)
+    # the keel is a corner of the full section where the contour meets the centre line obliquely
+    smooth_keel = 2.0 * abs(math.atan2(z[1] - z[0], y[1] - y[0])) <= corner_angle
     targets = []
     for k, m in enumerate(counts):
         u = np.linspace(0.0, 1.0, m + 1)
-        if spacing != "arc":
-            u = 0.5 * (1.0 - np.cos(np.pi * u))
+        if spacing == "curvature" and k == 0 and smooth_keel:
+            u = waterline_clustering(u, KEEL_COSINE_WEIGHT if keel_weight is None else keel_weight)
+        elif spacing != "arc":
+            u = cosine_clustering(u)
         s0, s1 = sv[corners[k]], sv[corners[k + 1]]
         targets.append(s0 + (s1 - s0) * u[:-1])
     targets.append([sv[-1]])
