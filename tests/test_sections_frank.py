@@ -368,3 +368,41 @@ def test_rankine_matrices_of_both_parities_in_one_pass_equal_the_separate_ones()
         separate = rankine_hull(vy, vz, 1.0, curv) + rankine_hull(vy, vz, -1.0, curv)
         for a, b in zip(both, separate, strict=True):
             assert np.max(np.abs(a - b)) < 1e-13 * np.max(np.abs(b))
+
+
+def test_waterline_clustering_map_and_the_keel_of_smooth_and_v_sections():
+    """The first piece's map (panels.waterline_clustering): onto [0, 1], increasing, slope 0 at the
+    waterline end and (1 - c) pi / 2 at the keel, the two-sided cosine for c = 1. A smooth keel (a
+    semicircle) gets its panels longer than the waterline's; a V keel (a corner of the full section)
+    keeps the two-sided cosine, so there the keel weight changes nothing."""
+    from striptheory.sections.panels import (
+        KEEL_COSINE_WEIGHT,
+        cosine_clustering,
+        keel_cosine_weight,
+        panel_contour,
+        waterline_clustering,
+    )
+
+    u = np.linspace(0.0, 1.0, 2001)
+    for c in (0.0, KEEL_COSINE_WEIGHT, 1.0):
+        f = waterline_clustering(u, c)
+        assert f[0] == 0.0 and abs(f[-1] - 1.0) < 1e-15 and np.all(np.diff(f) > 0.0)
+        d = 1e-7
+        ends = waterline_clustering(np.array([0.0, d, 1.0 - d, 1.0]), c)
+        assert abs((ends[1] - ends[0]) / d - (1.0 - c) * np.pi / 2) < 1e-5
+        assert abs((ends[3] - ends[2]) / d) < 1e-5
+    np.testing.assert_allclose(waterline_clustering(u, 1.0), cosine_clustering(u), atol=1e-15)
+    p = panel_contour(semicircle(1.0, 801), 78, spacing="curvature")
+    lengths = np.hypot(np.diff(p.vy), np.diff(p.vz))
+    assert lengths[0] > 2.0 * lengths[-1]
+    cosine = panel_contour(semicircle(1.0, 801), 78, spacing="curvature", keel_weight=1.0)
+    assert np.hypot(np.diff(cosine.vy), np.diff(cosine.vz))[0] < 0.5 * lengths[0]
+    z = np.linspace(-1.0, 0.0, 201)
+    v = SectionContour(y=1.0 + z, z=z, name="V")  # meets the centre line at 45 deg: a keel corner
+    np.testing.assert_array_equal(panel_contour(v, 40, spacing="curvature").vy,
+                                  panel_contour(v, 40, spacing="curvature", keel_weight=1.0).vy)
+    # finite depth: the deep-water weight far from the bed, the two-sided cosine as the gap closes
+    assert keel_cosine_weight(np.inf, 2.0) == KEEL_COSINE_WEIGHT
+    assert abs(keel_cosine_weight(20.0, 2.0) - KEEL_COSINE_WEIGHT) < 1e-4
+    assert keel_cosine_weight(2.0 + 1e-9, 2.0) == pytest.approx(1.0)
+    assert keel_cosine_weight(3.0, 2.0) > keel_cosine_weight(4.0, 2.0) > KEEL_COSINE_WEIGHT

@@ -483,7 +483,8 @@ def solve_frank(
     spacing
         ``"curvature"`` (default: clustering in arc length plus turning angle, so that a tight bilge
         gets more panels, towards the waterline and corners; in finite depth also towards a smooth keel
-        as the keel clearance closes, :func:`~striptheory.sections.panels.keel_cosine_weight`), ``"cosine"`` or ``"arc"`` (see :func:`~striptheory.sections.panels.panel_contour`).
+        as the keel clearance closes, :func:`~striptheory.sections.panels.keel_cosine_weight`),
+        ``"cosine"`` or ``"arc"`` (see :func:`~striptheory.sections.panels.panel_contour`).
     irregular
         ``"auto"`` (default): lid sources on the interior waterplane, which remove the irregular
         frequencies, at the wave numbers ``K >= lid_wave_number(contour)`` (0.7 x a lower bound of the
