@@ -212,14 +212,14 @@ def resolve_condition(hull, loading: Loading, draught: float | None = None,
     trim = 0.0 if trim is None else float(trim)
     if t is None and loading.mass is None and callable(getattr(hull, "equilibrium", None)):
         # mass = "displacement": the design displacement; an LCG off the design LCB trims the ship
-        design = hull.hydrostatics(float(hull.design_draught), 0.0)
+        design = _volume_hydrostatics(hull, float(hull.design_draught), 0.0)
         lcb = float(getattr(design, "lcb", loading.cog[0]))
         if abs(float(loading.cog[0]) - lcb) > LCG_TOLERANCE * hull.lpp:
             loading = loading.with_mass(float(design.displacement))
     if t is None and loading.mass is not None:
         t, trim = hull.equilibrium(loading.mass, float(loading.cog[0]), vcg=float(loading.cog[2]))
     elif t is not None and loading.mass is not None and callable(getattr(hull, "hydrostatics", None)):
-        hs = hull.hydrostatics(float(t), trim)
+        hs = _volume_hydrostatics(hull, float(t), trim)
         lcb = float(getattr(hs, "lcb", loading.cog[0]))
         off_mass = abs(loading.mass / hs.displacement - 1.0)
         off_lcg = abs(float(loading.cog[0]) - lcb) / hull.lpp
@@ -235,7 +235,7 @@ def resolve_condition(hull, loading: Loading, draught: float | None = None,
         raise InputError(f"draught must be positive, got {t!r}")
     t, trim = float(t), float(trim)
     if loading.mass is None:
-        loading = loading.with_mass(float(hull.hydrostatics(t, trim).displacement))
+        loading = loading.with_mass(float(_volume_hydrostatics(hull, t, trim).displacement))
     x_ext = hull.x_extent(t, trim) if callable(getattr(hull, "x_extent", None)) else \
         tuple(getattr(hull, "x_extent", (-np.inf, np.inf)))
     _, contours = _sections(hull, t, trim)
@@ -263,6 +263,17 @@ def resolve_condition(hull, loading: Loading, draught: float | None = None,
         ref[2] -= z_wl  # to the hydro frame, as the cog
     return Condition(draught=t, trim=trim, mass=float(loading.mass), cog=cog, inertia=loading.inertia,
                      reference_point=ref, loading=loading)
+
+
+def _volume_hydrostatics(hull, draught: float, trim: float):
+    """``hull.hydrostatics(draught, trim)`` without the wetted surface (its slowest part, which no
+    quantity of a rao run reads; the equilibrium iteration makes the same call, memoized) where the
+    hull offers that option (:class:`striptheory.hull.Hull`); a hull-like object's own otherwise."""
+    from striptheory.hull import Hull
+
+    if isinstance(hull, Hull):
+        return hull.hydrostatics(draught, trim, wetted_surface=False)
+    return hull.hydrostatics(draught, trim)
 
 
 def default_section_solver(method: str, water_depth: float = math.inf) -> SectionSolver:
@@ -461,7 +472,7 @@ def roll_damping_model(hull, model: StripModel, condition: Condition, options: R
         from striptheory.strip.roll_damping import bilge_keels_from_dict, ikeda_hull
         x, contours = _sections(hull, condition.draught, condition.trim)
         try:
-            hs = hull.hydrostatics(condition.draught, condition.trim)
+            hs = _volume_hydrostatics(hull, condition.draught, condition.trim)
             cb, cm = float(hs.cb), float(hs.cm)
         except AttributeError:
             cb = float(np.trapezoid([c.area for c in contours], x) / (
