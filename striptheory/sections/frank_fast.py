@@ -546,9 +546,9 @@ def _vertex_values(kk, ep, ev, wre, wim, tflat, fdr, fdi, fmr, fmi):
                 ok, gr, gi, _, _ = _expe1_pair(xq, y, xq, y, tflat)
                 if not ok:
                     # Re W <= 0 (the setup checks it); W = 0 (a field point on a vertex) cannot occur
-                    g = expe1_left_off_table(xq, abs(y))
-                    gr = g.real
-                    gi = -g.imag if y < 0.0 else g.imag
+                    gr, gi = expe1_left_off_table(xq, abs(y))
+                    if y < 0.0:
+                        gi = -gi
                 sg = math.pi if wim[qs] >= 0.0 else -math.pi
                 fr[v] = gr - sg * e.imag
                 fi[v] = gi + sg * e.real

@@ -392,23 +392,38 @@ def expe1_left_off_table(x, y):
     table level (the left half-plane part of :func:`_expe1_off_table`, on its own so that a kernel that
     only meets Re W <= 0 compiles no more than this): max(x, y) >= 2^(FAST_LEVEL_MAX + 1) by the
     asymptotic series (8 terms), smaller |W| (max(x, y) < 2^FAST_LEVEL_MIN) by the power series of E1
-    (8 terms reach 1e-26 there)."""
-    z = complex(-x, y)
+    (8 terms reach 1e-26 there). Returns the real and imaginary parts: written in real arithmetic,
+    it compiles in about a third of the time of the same sums in numba's complex type (0.3 against
+    0.7-1.2 s on its own; the values agree to 1 ulp)."""
     m = x if x > y else y
     if m >= math.ldexp(1.0, FAST_LEVEL_MAX + 1):
-        u = 1.0 / z
-        g = 1.0 - 7.0 * u
+        d = x * x + y * y
+        ur = -x / d  # u = 1 / W
+        ui = -y / d
+        gr = 1.0 - 7.0 * ur  # g = 1 - n u g, n = 7 .. 1
+        gi = -7.0 * ui
         for n in range(6, 0, -1):
-            g = 1.0 - n * u * g
-        return u * g
-    term = -z  # (-z)^n / n!
-    acc = term
+            pr = ur * gr - ui * gi
+            pi_ = ur * gi + ui * gr
+            gr = 1.0 - n * pr
+            gi = -n * pi_
+        return ur * gr - ui * gi, ur * gi + ui * gr
+    tr = x  # (-W)^n / n!, -W = x - i y
+    ti = -y
+    ar = tr
+    ai = ti
     for n in range(2, 9):
-        term = term * (-z) / n
-        acc += term / n
+        nr = (tr * x + ti * y) / n
+        ti = (ti * x - tr * y) / n
+        tr = nr
+        ar += tr / n
+        ai += ti / n
     e = math.exp(-x)
-    return complex(e * math.cos(y), e * math.sin(y)) * (
-        -EULER_GAMMA - complex(math.log(math.hypot(x, y)), math.atan2(y, -x)) - acc)
+    cr = e * math.cos(y)
+    ci = e * math.sin(y)
+    br = -EULER_GAMMA - math.log(math.hypot(x, y)) - ar
+    bi = -math.atan2(y, -x) - ai
+    return cr * br - ci * bi, cr * bi + ci * br
 
 
 @njit(cache=True)
@@ -431,7 +446,8 @@ def _expe1_off_table(w):
         return complex(np.inf, 0.0)
     z = complex(-x, y)
     if x >= 0.0:
-        g = expe1_left_off_table(x, y)
+        gr, gi = expe1_left_off_table(x, y)
+        g = complex(gr, gi)
     elif r - x < 14.0:
         term = -z  # (-z)^n / n!
         acc = term
