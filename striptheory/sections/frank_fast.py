@@ -903,20 +903,26 @@ def _solve_block(n, kks, rhs_s, rhs_a, lo, hi, weight, mats, phi_s, phi_a, h_s, 
             for r in range(nr):
                 xa = xr[2 * r + 1, :m]
                 xb = xr[2 * r + 2, :m]
-                t = complex(_dot(vm, xa), _dot(vm, xb)) / complex(1.0, vy)
+                # t = (v^T xa + i v^T xb) / (1 + i v^T y), in real arithmetic (numba's complex division
+                # compiles its special cases; 1 + (v^T y)^2 >= 1 here)
+                ta = _dot(vm, xa)
+                tb = _dot(vm, xb)
+                den = 1.0 + vy * vy
+                t_re = (ta + tb * vy) / den
+                t_im = (tb - ta * vy) / den
                 # sigma = x - i y t, in place of x (real part in xa, imaginary part in xb)
                 xmax = 0.0
                 smax = 0.0
                 for j in range(m):
-                    sr = xa[j] + y[j] * t.imag
-                    si = xb[j] - y[j] * t.real
+                    sr = xa[j] + y[j] * t_im
+                    si = xb[j] - y[j] * t_re
                     ax = abs(xa[j]) + abs(xb[j])
                     as_ = abs(sr) + abs(si)
                     xmax = ax if ax > xmax else xmax
                     smax = as_ if as_ > smax else smax
                     xa[j] = sr
                     xb[j] = si
-                if xmax + ymax * (abs(t.real) + abs(t.imag)) > GROWTH_MAX * smax:
+                if xmax + ymax * (abs(t_re) + abs(t_im)) > GROWTH_MAX * smax:
                     grown = True
             if grown:
                 fallback[blk, q] = True
