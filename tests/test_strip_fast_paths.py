@@ -128,6 +128,32 @@ def test_mirror_parity_refuses_asymmetric_potentials(model):
     pot = model.potential.copy()
     pot[:, 3, 1, 0] += 1e-9  # one starboard heave value no longer the mirror of its port panel
     assert mirror_parity(replace(model, potential=pot)) == 0
+    pot = model.potential.copy()
+    pot[:, 3, 1, 0] = np.nan  # a NaN is never a mirror value
+    assert mirror_parity(replace(model, potential=pot)) == 0
+
+
+def test_mirror_parity_accepts_round_off_asymmetry(model):
+    """A splined potential is a matrix product whose blocking may round a panel and its mirror
+    differently (~1e-17 relative): still mirror potentials, and the folded coefficients are the
+    unfolded ones to that round-off."""
+    from dataclasses import replace
+
+    h = mirror_parity(model)
+    assert h > 0
+    pot = model.potential.copy()
+    scale = np.max(np.abs(pot[:, 3, 2, :]), axis=-1)
+    pot[:, 3, 2, 0] += 3e-16 * scale  # roll, one starboard panel, a few ulps of that mode's largest value
+    nudged = replace(model, potential=pot)
+    assert mirror_parity(nudged) == h
+    omega = np.linspace(0.5, 12.0, 9)
+    betas = np.radians([30.0, 150.0])
+    speeds, ref = np.array([0.0, 1.2]), np.array([1.4, 0.05, 0.02])
+    floor = float(model.omega[0])
+    folded = strip_coefficients(nudged, omega, betas, speeds, ref, surge_added_mass=A11_ZERO,
+                                omega_floor=floor)
+    unfolded = _plain(nudged, omega, betas, speeds, ref, floor)[3]  # every panel's potential summed
+    assert np.max(np.abs(folded.diffraction - unfolded)) <= 1e-13 * np.max(np.abs(unfolded))
 
 
 def test_kramers_kronig_sum_equals_the_dense_formula():

@@ -227,7 +227,8 @@ MODE_PARITY = (-1.0, 1.0, -1.0)
 def mirror_parity(model: StripModel) -> int:
     """Index ``h`` of the first port panel if every station's panels are mirror pairs in reverse order
     (panel ``h - 1 - p`` is the mirror of ``h + p``: y -> -y, same z and length, n_y -> -n_y, and the
-    potentials of sway, heave and roll odd, even and odd in y), else 0.
+    potentials of sway, heave and roll odd, even and odd in y to round-off,
+    :func:`striptheory.strip.excitation_fast.mirror_potentials`), else 0.
 
     Then the Haskind sums over a station's panels fold onto the port half
     (:func:`haskind_contraction`), which halves their cost.

@@ -15,7 +15,7 @@ import math
 import numpy as np
 from numba import njit
 
-from striptheory.strip.excitation import _global
+from striptheory.strip.excitation import MODE_PARITY, _global
 from striptheory.strip.model import StripModel
 
 
@@ -63,21 +63,29 @@ def heading_excitation(model: StripModel, omega, beta: float, x_ref: float, y_re
     return fk, (dphi if fold else dphi[:, :, 0])
 
 
-def mirror_potentials(potential: np.ndarray, h: int) -> bool:
-    """True if ``potential[..., m, h + p] == s_m potential[..., m, h - 1 - p]`` exactly for every
+def mirror_potentials(potential: np.ndarray, h: int, rtol: float = 1e-12) -> bool:
+    """True if ``potential[..., m, h + p] == s_m potential[..., m, h - 1 - p]`` to round-off for every
     frequency, station, mode and port panel p (``s_m``: -1, 1, -1 for sway, heave, roll), i.e. the
     potentials have the parities :func:`striptheory.strip.excitation.mirror_parity` checks.
 
-    In numpy (~1-2 ms once per run; a compiled loop would cost its compilation and a cache load, ~4 ms,
-    in every process)."""
+    To round-off: within ``rtol`` of the largest |potential| of that frequency, station and mode. A
+    splined potential (:mod:`striptheory.strip.section_grid`) is a matrix product whose blocking may
+    round a panel and its mirror differently, by ~1e-17 relative; a non-finite value is never a mirror.
+    The folded sums then read the port half only, which differs from the full sum by that round-off.
+
+    In numpy (a few ms once per run; a compiled loop would cost its compilation and a cache load in
+    every process)."""
     pot = np.asarray(potential, dtype=np.complex128)
     h = int(h)
     n = pot.shape[-1] - h
-    port, mirror = pot[..., h:], pot[..., h - 1::-1][..., :n]
-    # mode by mode, the odd ones as port + mirror == 0: for finite values exactly port == -mirror (a
-    # nonzero exact sum never rounds to 0); NaN, or inf against -inf, give NaN: not mirror potentials
-    return bool(np.array_equal(port[..., 1, :], mirror[..., 1, :])
-                and not any(np.any(port[..., m, :] + mirror[..., m, :]) for m in (0, 2)))
+    if pot.shape[-2] != 3 or n != h:
+        return False
+    sign = np.array(MODE_PARITY)[:, None]
+    port, mirror = pot[..., h:], pot[..., h - 1::-1]
+    scale = np.max(np.abs(pot), axis=-1, keepdims=True)
+    if not np.all(np.isfinite(scale)):
+        return False
+    return bool(np.all(np.abs(port - sign * mirror) <= rtol * scale))
 
 
 def trig_table(model: StripModel, omega, beta: float, fold: int = 0) -> tuple[np.ndarray, np.ndarray]:
