@@ -60,6 +60,14 @@ section-frequency solves; full sweep (minimum of 6, 3 pairs) 0.515 / 0.496 / 0.4
 10.58 / 10.11 -> 10.66 / 10.50 s at 15:12, load 1). RAOs within 4.2e-5 (PDStrip-sized) and 1.1e-4 (full
 sweep) of each mode's peak of main. Over 11 PDStrip-sized pairs the cut is 0.009-0.080 s, median
 0.046 s (median ratio 0.85; target of the round 0.065 s).
+
+Measured (2026-12-24 20:30, session of the evening, a quiet host, after the 78-panel default and the
+round-off mirror parity of the potentials; best of 3, two runs): full sweep 0.299 / 0.301 s (2-D 0.222 /
+0.228 s, strip + equations of motion 0.077 / 0.072 s), 0.368 / 0.378 s on a freshly loaded hull;
+PDStrip-sized 0.179 / 0.192 s (2-D 0.153 / 0.174 s), 0.256 / 0.269 s fresh; CLI process 1.080 / 1.196 s;
+fresh install: first CLI run 9.19 s, second 1.31 s, compilation ~7.9 s. At 20:16 on another quiet host:
+0.267 s, 0.161 s, CLI 0.939 s, first run 6.99 s (compilation ~5.8 s). Every target of issue 19 is met on
+both; the shared host of the afternoon was 10-30 % slower and missed some (above).
 """
 
 from __future__ import annotations
