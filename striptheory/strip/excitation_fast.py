@@ -68,24 +68,24 @@ def mirror_potentials(potential: np.ndarray, h: int, rtol: float = 1e-12) -> boo
     frequency, station, mode and port panel p (``s_m``: -1, 1, -1 for sway, heave, roll), i.e. the
     potentials have the parities :func:`striptheory.strip.excitation.mirror_parity` checks.
 
-    To round-off: within ``rtol`` of the largest |potential| of that frequency, station and mode. A
-    splined potential (:mod:`striptheory.strip.section_grid`) is a matrix product whose blocking may
-    round a panel and its mirror differently, by ~1e-17 relative; a non-finite value is never a mirror.
-    The folded sums then read the port half only, which differs from the full sum by that round-off.
+    To round-off: the real and imaginary parts within ``rtol`` of the largest real or imaginary part
+    of that frequency, station and mode. A splined potential (:mod:`striptheory.strip.section_grid`)
+    is a matrix product whose blocking may round a panel and its mirror differently, by ~1e-17
+    relative; a non-finite value is never a mirror. The folded sums then read the port half only,
+    which differs from the full sum by that round-off.
 
-    In numpy (a few ms once per run; a compiled loop would cost its compilation and a cache load in
-    every process)."""
-    pot = np.asarray(potential, dtype=np.complex128)
+    In numpy on the real and imaginary parts (no complex modulus; a few ms once per run; a compiled
+    loop would cost its compilation and a cache load in every process)."""
+    pot = np.ascontiguousarray(potential, dtype=np.complex128)  # for the float view below
     h = int(h)
     n = pot.shape[-1] - h
     if pot.shape[-2] != 3 or n != h:
         return False
-    sign = np.array(MODE_PARITY)[:, None]
-    port, mirror = pot[..., h:], pot[..., h - 1::-1]
-    scale = np.max(np.abs(pot), axis=-1, keepdims=True)
+    scale = np.max(np.abs(pot.view(np.float64)), axis=-1, keepdims=True)  # re, im interleaved
     if not np.all(np.isfinite(scale)):
         return False
-    return bool(np.all(np.abs(port - sign * mirror) <= rtol * scale))
+    off = pot[..., h:] - np.array(MODE_PARITY)[:, None] * pot[..., h - 1::-1]
+    return bool(np.all(np.max(np.abs(off.view(np.float64)), axis=-1, keepdims=True) <= rtol * scale))
 
 
 def trig_table(model: StripModel, omega, beta: float, fold: int = 0) -> tuple[np.ndarray, np.ndarray]:
