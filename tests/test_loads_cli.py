@@ -113,6 +113,7 @@ def _changed(rao, tmp_path, change):
     ("NaN added mass", lambda ds: ds["added_mass"].values.__setitem__((0, 0, 0, 2, 2), np.nan),
      ["added_mass", "NaN"]),
     ("no radiation damping", lambda ds: ds.__delitem__("radiation_damping"), ["radiation_damping"]),
+    ("no RAO", lambda ds: ds.__delitem__("RAO"), ["'RAO'"]),
     ("attribute draught", lambda ds: ds.attrs.__setitem__("draught", -1.0), ["'draught'", "positive"]),
     ("attribute inertia", lambda ds: ds.attrs.__setitem__("inertia_about_cog", [1.0, 2.0]),
      ["'inertia_about_cog'", "9 finite"]),
@@ -128,3 +129,12 @@ def test_loads_command_refuses_a_damaged_rao_file(rao, tmp_path, capsys, label, 
     rc = cli.main(["loads", str(bad), "--hull", str(ROOT / "hulls" / "wigley_III"), "--cuts", "5",
                    "-o", str(out)])
     assert_cli_error(capsys, rc, out, str(bad), *fields)
+
+
+def test_loads_section_omega_bound_is_compute_rao_s():
+    """The loads accept the section frequencies compute_rao may write (its encounter bound): the two
+    constants are kept apart only so that ``loads --help`` does not import the API."""
+    from striptheory.api import ENCOUNTER_MAX
+    from striptheory.commands.loads import LOADS_ATTRIBUTES
+
+    assert LOADS_ATTRIBUTES["section_omega"][2] == ENCOUNTER_MAX

@@ -57,10 +57,10 @@ def _cuts(text: str, x0: float, x1: float):
 #: the variables of an RAO file that the loads read (numeric, finite, six DOFs): required, optional
 LOADS_VARIABLES = (("RAO", "encounter_omega", "omega_effective", "added_mass", "radiation_damping", "g"),
                    ("roll_damping_viscous",))
-#: its attributes that the loads read: name -> (number of values, must be > 0, largest value)
+#: its attributes that the loads read: name -> (number of values, must be > 0, largest value); the
+#: section_omega bound [rad/s] is striptheory.api.ENCOUNTER_MAX (not imported: a test ties them)
 LOADS_ATTRIBUTES = {"draught": (1, True, math.inf), "mass": (1, True, math.inf),
-                    "inertia_about_cog": (9, False, math.inf),
-                    "section_omega": (None, True, 1e4)}  # rad/s: compute_rao's ENCOUNTER_MAX
+                    "inertia_about_cog": (9, False, math.inf), "section_omega": (None, True, 1e4)}
 
 
 def check_loads_dataset(ds, path) -> None:
@@ -110,9 +110,6 @@ def run(args: argparse.Namespace) -> int:
     out = Path(args.output) if args.output else rao.with_name(rao.stem + "_loads.nc")
     check_output_target(out, inputs=[rao, args.weights])
     ds = read_netcdf(rao)
-    for name in ("RAO", "encounter_omega", "omega_effective", "added_mass"):
-        if name not in ds:
-            raise InputError(f"{rao}: no {name!r} variable (not a file of `striptheory rao`)")
     check_loads_dataset(ds, rao)
     command = str(ds.attrs.get("rao_command", ds.attrs.get("command", "")))   # a loads file keeps it
     spec = args.hull or (command[len("striptheory rao "):] if command.startswith("striptheory rao ") else "")
